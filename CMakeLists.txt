@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.25)
+project(mhbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MHBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(MHBENCH_NATIVE "Compile for the host CPU (-march=native); results may then differ across machines" OFF)
+option(MHBENCH_PORTABLE "Bit-portable arithmetic: no FMA contraction, no vector maths library" OFF)
+option(MHBENCH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(MHBENCH_BUILD_TESTS "Build the tests" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+if(MHBENCH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(MHBENCH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Common compile options for every mhbench target.
+add_library(mh_options INTERFACE)
+target_compile_options(mh_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_include_directories(mh_options INTERFACE ${PROJECT_SOURCE_DIR})
+if(MHBENCH_NATIVE)
+  target_compile_options(mh_options INTERFACE -march=native)
+endif()
+if(MHBENCH_PORTABLE)
+  # No fused multiply-add contraction and no vector maths library: the same
+  # binary inputs give the same bits with any conforming x86-64 or AArch64 g++.
+  target_compile_options(mh_options INTERFACE -ffp-contract=off)
+  target_compile_definitions(mh_options INTERFACE MHBENCH_PORTABLE=1)
+else()
+  # Loops marked `#pragma omp simd` may call glibc's vector maths library.
+  target_compile_options(mh_options INTERFACE -fopenmp-simd)
+endif()
+if(MHBENCH_SANITIZE)
+  target_compile_options(mh_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(mh_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Version and git commit, recorded in every report.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE MHBENCH_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MHBENCH_GIT_COMMIT)
+  set(MHBENCH_GIT_COMMIT "unknown")
+endif()
+
+# Each folder is an OBJECT library. Optimizers (and problem suites) register
+# themselves through static initialisers, so their object files must be linked
+# whole into every program: mh_link_all() links every folder's objects directly.
+function(mh_link_all target)
+  target_link_libraries(${target} PRIVATE mh_experiments mh_planning mh_cec2022 mh_optimizers mh_options)
+endfunction()
+
+# Every folder globs its own sources, so adding an optimizer is one new file.
+function(mh_object_library name)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(_srcs)
+    add_library(${name} OBJECT ${_srcs})
+    target_link_libraries(${name} PUBLIC mh_options)
+  else()  # a folder with headers only (so far)
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE mh_options)
+  endif()
+endfunction()
+
+add_subdirectory(optimizers)
+add_subdirectory(cec2022)
+add_subdirectory(planning)
+add_subdirectory(experiments)
+add_subdirectory(tools)
+if(MHBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MHBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,91 @@
+#include "optimizers/context.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace mh {
+
+std::vector<long long> default_checkpoints(long long max_fes) {
+    std::vector<long long> c;
+    for (int k = 1; k <= 100; ++k) c.push_back((max_fes * k + 99) / 100);
+    for (int k = 0;; ++k) {
+        const auto v = static_cast<long long>(std::llround(std::pow(10.0, k / 5.0)));
+        if (v > max_fes) break;
+        c.push_back(v);
+    }
+    c.push_back(max_fes);
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    c.erase(std::remove_if(c.begin(), c.end(), [&](long long v) { return v < 1 || v > max_fes; }), c.end());
+    return c;
+}
+
+EvalContext::EvalContext(const Problem& problem, std::uint64_t seed, Options options)
+    : problem_(problem), rng_(seed), options_(std::move(options)),
+      optimum_(problem.optimum().value_or(0.0)) {
+    if (options_.max_fes < 1)
+        throw std::invalid_argument(fmt::format("max_fes must be at least 1 (got {})", options_.max_fes));
+    if (options_.population < 1)
+        throw std::invalid_argument(fmt::format("population must be at least 1 (got {})", options_.population));
+    if (options_.checkpoints.empty()) {
+        options_.checkpoints = default_checkpoints(options_.max_fes);
+    } else {
+        auto& c = options_.checkpoints;
+        std::sort(c.begin(), c.end());
+        c.erase(std::unique(c.begin(), c.end()), c.end());
+        if (c.front() < 1 || c.back() > options_.max_fes)
+            throw std::invalid_argument(fmt::format("checkpoints must lie in [1, max_fes = {}]", options_.max_fes));
+    }
+    trace_.reserve(options_.checkpoints.size());
+    best_point_.reserve(static_cast<std::size_t>(problem.dim()));
+}
+
+double EvalContext::best_error() const noexcept { return best_value_ - optimum_; }
+
+inline void EvalContext::record(std::span<const double> x, double f) {
+    ++used_;
+    if (f < best_value_) {
+        best_value_ = f;
+        best_index_ = used_;
+        best_point_.assign(x.begin(), x.end());
+        if (options_.record_improvements) improvements_.push_back({used_, f - optimum_});
+    }
+    const auto& cps = options_.checkpoints;
+    if (next_checkpoint_ < cps.size() && cps[next_checkpoint_] == used_) {
+        trace_.push_back({used_, best_value_ - optimum_});
+        ++next_checkpoint_;
+    }
+    for (auto* o : observers_) o->on_evaluation(used_, x, f);
+}
+
+double EvalContext::evaluate(std::span<const double> x) {
+    if (exhausted()) throw BudgetExhausted{};
+    const double f = problem_.evaluate(x);
+    record(x, f);
+    return f;
+}
+
+std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<double> out) {
+    const std::size_t n = out.size();
+    const auto d = static_cast<std::size_t>(dim());
+    if (xs.size() != n * d)
+        throw std::invalid_argument(fmt::format("evaluate_batch: {} coordinates for {} points of dimension {}",
+                                                xs.size(), n, d));
+    if (n == 0) return 0;
+    if (exhausted()) throw BudgetExhausted{};
+    const std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(remaining()));
+    problem_.evaluate_batch(xs.first(k * d), out.first(k));
+    for (std::size_t i = 0; i < k; ++i) record(xs.subspan(i * d, d), out[i]);
+    std::fill(out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), std::numeric_limits<double>::infinity());
+    return k;
+}
+
+void EvalContext::finish() {
+    const auto& cps = options_.checkpoints;
+    for (; next_checkpoint_ < cps.size(); ++next_checkpoint_) trace_.push_back({cps[next_checkpoint_], best_error()});
+}
+
+}  // namespace mh

@@ -1,0 +1,115 @@
+// The evaluation context: everything an optimizer sees of a run.
+//
+// The context, not the optimizer, owns the bookkeeping. It counts evaluations
+// and makes an evaluation beyond max_fes impossible, keeps the best value and
+// point ever evaluated (the earliest on ties), and records the convergence
+// trace: the best-so-far error (f - f*, or f where f* is unknown) after given
+// evaluation counts, and optionally at every improvement. An optimizer cannot
+// overspend or misreport.
+//
+// Budget rules:
+//  * evaluate(x) with no budget left throws BudgetExhausted.
+//  * evaluate_batch(xs, out) with n points and r < n evaluations left
+//    evaluates the first r points, sets out[r..n) to +infinity and returns r;
+//    with nothing left it throws BudgetExhausted. It returns n otherwise.
+//  * BudgetExhausted is control flow, not an error: the harness catches it and
+//    ends the run normally. Optimizers should still stop by themselves by
+//    checking remaining(); the exception is the guarantee, not the mechanism.
+//
+// A NaN value never becomes the best. Observers see every evaluation in
+// order; with none attached they cost one branch per batch.
+#pragma once
+
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "optimizers/problem.hpp"
+#include "optimizers/rng.hpp"
+
+namespace mh {
+
+struct BudgetExhausted : std::exception {
+    const char* what() const noexcept override { return "evaluation budget exhausted"; }
+};
+
+// A hook into the evaluations of a run (progress, extra logging, tests).
+class EvalObserver {
+public:
+    virtual ~EvalObserver() = default;
+    // Every evaluation, in order; index counts from 1.
+    virtual void on_evaluation(long long index, std::span<const double> x, double f) = 0;
+};
+
+struct TracePoint {
+    long long fes;      // evaluations used
+    double best_error;  // best-so-far f - f* (f where f* is unknown) after fes evaluations
+};
+
+// Default checkpoints for a budget: every 1% of max_fes (rounded up) and
+// log-spaced counts round(10^(k/5)), k = 0, 1, ..., all <= max_fes, sorted and
+// unique; max_fes itself is always included.
+std::vector<long long> default_checkpoints(long long max_fes);
+
+class EvalContext {
+public:
+    struct Options {
+        long long max_fes = 0;
+        int population = 0;                  // the requested population size
+        std::vector<long long> checkpoints;  // empty: default_checkpoints(max_fes)
+        bool record_improvements = false;    // also trace every improvement
+    };
+
+    // Throws std::invalid_argument for max_fes < 1 or population < 1.
+    EvalContext(const Problem& problem, std::uint64_t seed, Options options);
+
+    // What the optimizer may know of the problem.
+    int dim() const noexcept { return problem_.dim(); }
+    std::span<const double> lower() const noexcept { return problem_.lower(); }
+    std::span<const double> upper() const noexcept { return problem_.upper(); }
+    int population() const noexcept { return options_.population; }
+    Rng& rng() noexcept { return rng_; }
+
+    long long max_fes() const noexcept { return options_.max_fes; }
+    long long used() const noexcept { return used_; }
+    long long remaining() const noexcept { return options_.max_fes - used_; }
+    bool exhausted() const noexcept { return used_ >= options_.max_fes; }
+
+    double evaluate(std::span<const double> x);
+    std::size_t evaluate_batch(std::span<const double> xs, std::span<double> out);
+
+    // The best ever evaluated (earliest on ties); +inf and empty before any.
+    double best_value() const noexcept { return best_value_; }
+    std::span<const double> best_point() const noexcept { return best_point_; }
+    long long best_index() const noexcept { return best_index_; }  // 1-based, 0 before any
+    double best_error() const noexcept;
+
+    // The convergence trace at the checkpoints reached so far. finish() adds
+    // the checkpoints beyond used() with the final best (the best-so-far after
+    // c evaluations of a run that stopped at used() < c is its final best).
+    const std::vector<TracePoint>& trace() const noexcept { return trace_; }
+    const std::vector<TracePoint>& improvements() const noexcept { return improvements_; }
+    void finish();
+
+    void add_observer(EvalObserver* observer) { observers_.push_back(observer); }
+
+private:
+    void record(std::span<const double> x, double f);
+
+    const Problem& problem_;
+    Rng rng_;
+    Options options_;
+    double optimum_;
+    long long used_ = 0;
+    double best_value_ = std::numeric_limits<double>::infinity();
+    long long best_index_ = 0;
+    std::vector<double> best_point_;
+    std::size_t next_checkpoint_ = 0;
+    std::vector<TracePoint> trace_;
+    std::vector<TracePoint> improvements_;
+    std::vector<EvalObserver*> observers_;
+};
+
+}  // namespace mh

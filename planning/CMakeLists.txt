@@ -1,0 +1,8 @@
+mh_object_library(mh_planning)
+get_target_property(_type mh_planning TYPE)
+if(_type STREQUAL "INTERFACE_LIBRARY")
+  set(MH_SCOPE INTERFACE)
+else()
+  set(MH_SCOPE PUBLIC)
+endif()
+target_link_libraries(mh_planning ${MH_SCOPE} mh_optimizers Eigen3::Eigen fmt::fmt)

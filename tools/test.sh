@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds (if needed) and runs every test through ctest.
+#   tools/test.sh              Release build in build/
+#   tools/test.sh --sanitize   AddressSanitizer + UBSan build in build-sanitize/
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+bash tools/install-cec2022-data.sh >/dev/null
+if [ "${1:-}" = "--sanitize" ]; then
+  dir=build-sanitize
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF >/dev/null
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+else
+  dir=build
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$dir" -j"$(nproc)"
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
