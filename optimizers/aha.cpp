@@ -1,0 +1,224 @@
+// AHA, the Artificial Hummingbird Algorithm, as specified in
+// ../shared/specs/algorithms/AHA.md (sections cited as §). The default is the
+// authors' MATLAB function AHA.m with its SpaceBound helper: a sequential,
+// in-place foraging sweep, guided foraging towards the longest-unvisited food
+// source (ties broken by fitness), territorial foraging x + b Dv x, and
+// migration of the worst source every 2N iterations.
+#include "optimizers/aha.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "optimizers/optimizer.hpp"
+
+namespace mh::aha {
+
+VisitTable::VisitTable(int n)
+    : n_(n), v_(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0),
+      rowmax_(static_cast<std::size_t>(n), 0) {
+    if (n < 2) throw std::invalid_argument("AHA visit table: the population must be at least 2");
+}
+
+std::int64_t VisitTable::at(int i, int j) const { return v_[idx(i, j)]; }
+
+void VisitTable::set(int i, int j, std::int64_t v) {
+    v_[idx(i, j)] = v;
+    recompute_row_max(i);
+}
+
+void VisitTable::recompute_row_max(int i) {
+    std::int64_t m = -1;
+    for (int j = 0; j < n_; ++j)
+        if (j != i) m = std::max(m, v_[idx(i, j)]);
+    rowmax_[static_cast<std::size_t>(i)] = m;
+}
+
+void VisitTable::increment_row(int i) {
+    for (int j = 0; j < n_; ++j)
+        if (j != i) ++v_[idx(i, j)];
+    ++rowmax_[static_cast<std::size_t>(i)];
+}
+
+void VisitTable::make_most_attractive(int i) {
+    // VT[k][i] <- (max over l != k of VT[k][l]) + 1; the max includes the old
+    // VT[k][i], so the new row maximum is exactly the old one plus 1.
+    for (int k = 0; k < n_; ++k) {
+        if (k == i) continue;
+        auto& m = rowmax_[static_cast<std::size_t>(k)];
+        v_[idx(k, i)] = m + 1;
+        m += 1;
+    }
+}
+
+int VisitTable::target(int i, std::span<const double> fit) const {
+    const std::int64_t vmax = row_max(i);
+    int tar = -1;
+    for (int j = 0; j < n_; ++j) {
+        if (j == i || v_[idx(i, j)] != vmax) continue;
+        if (tar < 0 || fit[static_cast<std::size_t>(j)] < fit[static_cast<std::size_t>(tar)]) tar = j;
+    }
+    return tar;
+}
+
+void VisitTable::after_guided(int i, int tar, bool improved) {
+    increment_row(i);          // §5.1(c) 5.2 / 6.1: always
+    v_[idx(i, tar)] = 0;       // §5.1(c) 5.3 / 6.2: always, success or not
+    recompute_row_max(i);
+    if (improved) make_most_attractive(i);  // §5.1(c) 5.4
+}
+
+void VisitTable::after_territorial(int i, bool improved) {
+    increment_row(i);                       // §5.1(d) 3.2 / 4: no target, no zero-setting
+    if (improved) make_most_attractive(i);  // §5.1(d) 3.3
+}
+
+void VisitTable::after_migration(int w) {
+    increment_row(w);         // §5.2 step 4.1
+    make_most_attractive(w);  // §5.2 step 4.2
+}
+
+long long evaluations(long long t, long long n) { return n + n * t + t / (2 * n); }
+
+long long iterations(long long max_fes, long long n) {
+    if (max_fes <= n) return 0;
+    long long t = (max_fes - n) / n;
+    while (t > 0 && evaluations(t, n) > max_fes) --t;
+    return t;
+}
+
+bool is_migration_iteration(long long it, long long n) { return it % (2 * n) == 0; }
+
+Flight direction(Rng& rng, std::span<double> dv) {
+    const auto d = static_cast<long long>(dv.size());
+    std::fill(dv.begin(), dv.end(), 0.0);
+    const double r = rng.uniform();
+    if (r < 1.0 / 3.0) {
+        // Diagonal flight: k random distinct dimensions. MATLAB's rand is open,
+        // hence uniform_open(): k in {2, .., D-1} for D >= 3, 2 for D = 2, 1 for D = 1.
+        const auto p = rng.permutation(static_cast<int>(d));
+        const double u = rng.uniform_open();
+        long long k = d >= 3 ? static_cast<long long>(std::ceil(u * static_cast<double>(d - 2) + 1.0))
+                             : static_cast<long long>(std::ceil(u * static_cast<double>(d - 1) + 1.0));
+        k = std::clamp<long long>(k, 1, d);
+        for (long long j = 0; j < k; ++j) dv[static_cast<std::size_t>(p[static_cast<std::size_t>(j)])] = 1.0;
+        return Flight::Diagonal;
+    }
+    if (r > 2.0 / 3.0) {  // omnidirectional flight
+        std::fill(dv.begin(), dv.end(), 1.0);
+        return Flight::Omnidirectional;
+    }
+    // Axial flight: m = ceil(u D) in {1, .., D} (1-based).
+    const double u = rng.uniform_open();
+    const long long m = std::clamp<long long>(static_cast<long long>(std::ceil(u * static_cast<double>(d))), 1, d);
+    dv[static_cast<std::size_t>(m - 1)] = 1.0;
+    return Flight::Axial;
+}
+
+void space_bound(Rng& rng, std::span<double> v, std::span<const double> lb, std::span<const double> ub) {
+    for (std::size_t j = 0; j < v.size(); ++j) {
+        const double fresh = lb[j] + rng.uniform() * (ub[j] - lb[j]);  // drawn for every component
+        if (v[j] > ub[j] || v[j] < lb[j] || std::isnan(v[j])) v[j] = fresh;
+    }
+}
+
+}  // namespace mh::aha
+
+namespace mh {
+namespace {
+
+class AHA final : public Optimizer {
+public:
+    static AlgorithmInfo info() {
+        AlgorithmInfo i;
+        i.name = "AHA";
+        i.description = "Artificial Hummingbird Algorithm: guided and territorial foraging driven by a visit table, "
+                        "with periodic migration";
+        i.reference =
+            "W. Zhao, L. Wang, S. Mirjalili, Artificial hummingbird algorithm: A new bio-inspired optimizer with its "
+            "engineering applications, Computer Methods in Applied Mechanics and Engineering 388 (2022) 114194. "
+            "Reference code followed: the authors' MATLAB AHA.m with SpaceBound (copy read: GitHub "
+            "YJUNcandy/MLpart_IAHA AHA.m, commit f876fbd); spec ../shared/specs/algorithms/AHA.md";
+        i.params = {
+            ParamSpec::real("p_guided", 0.5, 0.0, 1.0,
+                            "probability of guided (versus territorial) foraging per hummingbird (AHA.md section 3)"),
+        };
+        i.min_population = 2;  // the visit table needs another food source
+        i.budget_note =
+            "spends N + N*T + floor(T/(2N)) evaluations with the largest such T <= max_fes (AHA.md section 3); "
+            "the remainder (< N + 1) is left unused; exactly 10,000 at max_fes 10,000 and N = 100";
+        return i;
+    }
+
+    explicit AHA(const Params& p) : p_guided_(p.real("p_guided")) {}
+
+    void minimise(EvalContext& ctx) override {
+        const int n = ctx.population();
+        if (n < 2) throw std::invalid_argument("AHA: the population must be at least 2 (the visit table)");
+        const auto nn = static_cast<std::size_t>(n);
+        const auto d = static_cast<std::size_t>(ctx.dim());
+        const auto lb = ctx.lower();
+        const auto ub = ctx.upper();
+        auto& rng = ctx.rng();
+
+        // §4 step 1: uniform food sources, evaluated in index order. With
+        // max_fes <= N only (the first max_fes of) these are evaluated (§3).
+        std::vector<double> x(nn * d), fit(nn);
+        for (std::size_t i = 0; i < nn; ++i)
+            for (std::size_t j = 0; j < d; ++j) x[i * d + j] = rng.uniform(lb[j], ub[j]);
+        if (ctx.evaluate_batch(x, fit) < nn) return;
+        // §4 step 2 / §5.3: the reference's own best-so-far is not used by any
+        // operator; the context keeps the best over every evaluation (§6).
+
+        aha::VisitTable vt(n);  // §4 step 3
+        const long long t_max = aha::iterations(ctx.max_fes(), n);
+        std::vector<double> dv(d), v(d);
+        for (long long it = 1; it <= t_max; ++it) {
+            // §5.1: sequential, in-place foraging sweep.
+            for (int i = 0; i < n; ++i) {
+                const auto xi = std::span<double>(x).subspan(static_cast<std::size_t>(i) * d, d);
+                aha::direction(rng, dv);                   // (a)
+                const bool guided = rng.uniform() < p_guided_;  // (b)
+                int tar = -1;
+                if (guided) {  // (c) v = x[tar] + a Dv (x[i] - x[tar]), a one scalar N(0,1)
+                    tar = vt.target(i, fit);
+                    const double* xt = x.data() + static_cast<std::size_t>(tar) * d;
+                    const double a = rng.normal();
+                    for (std::size_t j = 0; j < d; ++j) v[j] = xt[j] + a * dv[j] * (xi[j] - xt[j]);
+                } else {  // (d) v = x[i] + b Dv x[i], b one scalar N(0,1)
+                    const double b = rng.normal();
+                    for (std::size_t j = 0; j < d; ++j) v[j] = xi[j] + b * dv[j] * xi[j];
+                }
+                aha::space_bound(rng, v, lb, ub);  // §6
+                if (ctx.exhausted()) return;       // §2: never happens with this T_max
+                const double f = ctx.evaluate(v);
+                const bool improved = f < fit[static_cast<std::size_t>(i)];  // strict greedy
+                if (improved) {
+                    std::copy(v.begin(), v.end(), xi.begin());
+                    fit[static_cast<std::size_t>(i)] = f;
+                }
+                if (guided) vt.after_guided(i, tar, improved);
+                else vt.after_territorial(i, improved);
+            }
+            // §5.2: migration of the worst source (first index on ties), unconditional.
+            if (aha::is_migration_iteration(it, n)) {
+                std::size_t w = 0;
+                for (std::size_t j = 1; j < nn; ++j)
+                    if (fit[j] > fit[w]) w = j;
+                for (std::size_t j = 0; j < d; ++j) x[w * d + j] = rng.uniform(lb[j], ub[j]);
+                if (ctx.exhausted()) return;
+                fit[w] = ctx.evaluate(std::span<const double>(x).subspan(w * d, d));
+                vt.after_migration(static_cast<int>(w));
+            }
+        }
+    }
+
+private:
+    double p_guided_;
+};
+
+}  // namespace
+
+MH_REGISTER_OPTIMIZER(AHA)
+
+}  // namespace mh
