@@ -122,6 +122,81 @@ void space_bound(Rng& rng, std::span<double> v, std::span<const double> lb, std:
     }
 }
 
+
+Engine::Engine(EvalContext& ctx, double p_guided)
+    : ctx_(ctx), p_guided_(p_guided), n_(static_cast<std::size_t>(ctx.population())),
+      d_(static_cast<std::size_t>(ctx.dim())), x_(n_ * d_), fit_(n_), dv_(d_), v_(d_), vt_(ctx.population()) {}
+
+bool Engine::initialise() {
+    // §4 step 1: uniform food sources, evaluated in index order. With
+    // max_fes <= N only (the first max_fes of) these are evaluated (§3).
+    const auto lb = ctx_.lower();
+    const auto ub = ctx_.upper();
+    for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t j = 0; j < d_; ++j) x_[i * d_ + j] = ctx_.rng().uniform(lb[j], ub[j]);
+    // §4 step 2 / §5.3: the reference's own best-so-far is read by no
+    // operator; the context keeps the best over every evaluation (§6).
+    return ctx_.evaluate_batch(x_, fit_) == n_;
+}
+
+bool Engine::sweep() {
+    auto& rng = ctx_.rng();
+    const auto lb = ctx_.lower();
+    const auto ub = ctx_.upper();
+    const int n = static_cast<int>(n_);
+    for (int i = 0; i < n; ++i) {
+        const auto xi = std::span<double>(x_).subspan(static_cast<std::size_t>(i) * d_, d_);
+        const Flight flight = direction(rng, dv_);          // (a)
+        const bool guided = rng.uniform() < p_guided_;      // (b)
+        int tar = -1;
+        if (guided) {  // (c) v = x[tar] + a Dv (x[i] - x[tar]), a one scalar N(0,1)
+            tar = vt_.target(i, fit_);
+            const double* xt = x_.data() + static_cast<std::size_t>(tar) * d_;
+            const double a = rng.normal();
+            for (std::size_t j = 0; j < d_; ++j) v_[j] = xt[j] + a * dv_[j] * (xi[j] - xt[j]);
+        } else {  // (d) v = x[i] + b Dv x[i], b one scalar N(0,1)
+            const double b = rng.normal();
+            for (std::size_t j = 0; j < d_; ++j) v_[j] = xi[j] + b * dv_[j] * xi[j];
+        }
+        space_bound(rng, v_, lb, ub);  // §6
+        if (ctx_.exhausted()) return false;  // §2: never happens with this T_max
+        const double f = ctx_.evaluate(v_);
+        const bool improved = f < fit_[static_cast<std::size_t>(i)];  // strict greedy
+        if (steps) steps->push_back({i, guided, tar, flight, dv_, {xi.begin(), xi.end()}, v_, f, improved});
+        if (improved) {
+            std::copy(v_.begin(), v_.end(), xi.begin());
+            fit_[static_cast<std::size_t>(i)] = f;
+        }
+        if (guided) vt_.after_guided(i, tar, improved);
+        else vt_.after_territorial(i, improved);
+    }
+    return true;
+}
+
+int Engine::migrate() {
+    // §5.2: the worst source (first index on ties) moves to a uniform point,
+    // unconditionally.
+    std::size_t w = 0;
+    for (std::size_t j = 1; j < n_; ++j)
+        if (fit_[j] > fit_[w]) w = j;
+    const auto lb = ctx_.lower();
+    const auto ub = ctx_.upper();
+    for (std::size_t j = 0; j < d_; ++j) x_[w * d_ + j] = ctx_.rng().uniform(lb[j], ub[j]);
+    if (ctx_.exhausted()) return -1;
+    fit_[w] = ctx_.evaluate(std::span<const double>(x_).subspan(w * d_, d_));
+    vt_.after_migration(static_cast<int>(w));
+    return static_cast<int>(w);
+}
+
+bool Engine::iterate(long long it) {
+    if (!sweep()) return false;
+    if (is_migration_iteration(it, static_cast<long long>(n_))) {
+        if (migrations) migrations->push_back(it);
+        if (migrate() < 0) return false;
+    }
+    return true;
+}
+
 }  // namespace mh::aha
 
 namespace mh {
@@ -153,64 +228,12 @@ public:
     explicit AHA(const Params& p) : p_guided_(p.real("p_guided")) {}
 
     void minimise(EvalContext& ctx) override {
-        const int n = ctx.population();
-        if (n < 2) throw std::invalid_argument("AHA: the population must be at least 2 (the visit table)");
-        const auto nn = static_cast<std::size_t>(n);
-        const auto d = static_cast<std::size_t>(ctx.dim());
-        const auto lb = ctx.lower();
-        const auto ub = ctx.upper();
-        auto& rng = ctx.rng();
-
-        // §4 step 1: uniform food sources, evaluated in index order. With
-        // max_fes <= N only (the first max_fes of) these are evaluated (§3).
-        std::vector<double> x(nn * d), fit(nn);
-        for (std::size_t i = 0; i < nn; ++i)
-            for (std::size_t j = 0; j < d; ++j) x[i * d + j] = rng.uniform(lb[j], ub[j]);
-        if (ctx.evaluate_batch(x, fit) < nn) return;
-        // §4 step 2 / §5.3: the reference's own best-so-far is not used by any
-        // operator; the context keeps the best over every evaluation (§6).
-
-        aha::VisitTable vt(n);  // §4 step 3
-        const long long t_max = aha::iterations(ctx.max_fes(), n);
-        std::vector<double> dv(d), v(d);
-        for (long long it = 1; it <= t_max; ++it) {
-            // §5.1: sequential, in-place foraging sweep.
-            for (int i = 0; i < n; ++i) {
-                const auto xi = std::span<double>(x).subspan(static_cast<std::size_t>(i) * d, d);
-                aha::direction(rng, dv);                   // (a)
-                const bool guided = rng.uniform() < p_guided_;  // (b)
-                int tar = -1;
-                if (guided) {  // (c) v = x[tar] + a Dv (x[i] - x[tar]), a one scalar N(0,1)
-                    tar = vt.target(i, fit);
-                    const double* xt = x.data() + static_cast<std::size_t>(tar) * d;
-                    const double a = rng.normal();
-                    for (std::size_t j = 0; j < d; ++j) v[j] = xt[j] + a * dv[j] * (xi[j] - xt[j]);
-                } else {  // (d) v = x[i] + b Dv x[i], b one scalar N(0,1)
-                    const double b = rng.normal();
-                    for (std::size_t j = 0; j < d; ++j) v[j] = xi[j] + b * dv[j] * xi[j];
-                }
-                aha::space_bound(rng, v, lb, ub);  // §6
-                if (ctx.exhausted()) return;       // §2: never happens with this T_max
-                const double f = ctx.evaluate(v);
-                const bool improved = f < fit[static_cast<std::size_t>(i)];  // strict greedy
-                if (improved) {
-                    std::copy(v.begin(), v.end(), xi.begin());
-                    fit[static_cast<std::size_t>(i)] = f;
-                }
-                if (guided) vt.after_guided(i, tar, improved);
-                else vt.after_territorial(i, improved);
-            }
-            // §5.2: migration of the worst source (first index on ties), unconditional.
-            if (aha::is_migration_iteration(it, n)) {
-                std::size_t w = 0;
-                for (std::size_t j = 1; j < nn; ++j)
-                    if (fit[j] > fit[w]) w = j;
-                for (std::size_t j = 0; j < d; ++j) x[w * d + j] = rng.uniform(lb[j], ub[j]);
-                if (ctx.exhausted()) return;
-                fit[w] = ctx.evaluate(std::span<const double>(x).subspan(w * d, d));
-                vt.after_migration(static_cast<int>(w));
-            }
-        }
+        if (ctx.population() < 2) throw std::invalid_argument("AHA: the population must be at least 2 (the visit table)");
+        aha::Engine e(ctx, p_guided_);
+        if (!e.initialise()) return;  // max_fes <= N: only the initial population (§3)
+        const long long t_max = aha::iterations(ctx.max_fes(), ctx.population());
+        for (long long it = 1; it <= t_max; ++it)
+            if (!e.iterate(it)) return;
     }
 
 private:

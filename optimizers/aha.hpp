@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "optimizers/context.hpp"
 #include "optimizers/rng.hpp"
 
 namespace mh::aha {
@@ -67,5 +68,44 @@ Flight direction(Rng& rng, std::span<double> dv);
 // "SpaceBound" (§6): draws D uniforms (always, as the reference does) and
 // re-samples every component of v outside [lb, ub] from them.
 void space_bound(Rng& rng, std::span<double> v, std::span<const double> lb, std::span<const double> ub);
+
+// What one hummingbird did in a foraging sweep (for tests).
+struct Step {
+    int i = 0;
+    bool guided = false;
+    int target = -1;  // guided foraging only
+    Flight flight = Flight::Axial;
+    std::vector<double> dv, x_before, candidate;  // candidate after SpaceBound
+    double f = 0;
+    bool improved = false;
+};
+
+// One run of AHA on a context, split so tests can drive it: initialise(),
+// then iterate(It) for It = 1, 2, ... (sweep, then migration when due).
+class Engine {
+public:
+    Engine(EvalContext& ctx, double p_guided);
+
+    bool initialise();               // §4: N evaluations, visit table
+    bool sweep();                    // §5.1: N evaluations, sequential and in place
+    int migrate();                   // §5.2: 1 evaluation; returns the replaced index (-1: budget gone)
+    bool iterate(long long it);      // sweep, then migrate if It mod 2N = 0; false if the budget ran out
+
+    std::span<const double> x(std::size_t i) const { return std::span<const double>(x_).subspan(i * d_, d_); }
+    double fit(std::size_t i) const { return fit_[i]; }
+    std::span<const double> fitness() const { return fit_; }
+    const VisitTable& table() const { return vt_; }
+    VisitTable& table() { return vt_; }
+
+    std::vector<Step>* steps = nullptr;  // if set, receives every foraging step
+    std::vector<long long>* migrations = nullptr;  // if set, receives the iterations that migrated
+
+private:
+    EvalContext& ctx_;
+    double p_guided_;
+    std::size_t n_, d_;
+    std::vector<double> x_, fit_, dv_, v_;
+    VisitTable vt_;
+};
 
 }  // namespace mh::aha
