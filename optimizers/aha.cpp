@@ -118,6 +118,8 @@ Flight direction(Rng& rng, std::span<double> dv) {
 void space_bound(Rng& rng, std::span<double> v, std::span<const double> lb, std::span<const double> ub) {
     for (std::size_t j = 0; j < v.size(); ++j) {
         const double fresh = lb[j] + rng.uniform() * (ub[j] - lb[j]);  // drawn for every component
+        // (The reference tests only v > ub and v < lb; NaN, which finite
+        // inputs cannot produce, is re-sampled too so nothing leaves the box.)
         if (v[j] > ub[j] || v[j] < lb[j] || std::isnan(v[j])) v[j] = fresh;
     }
 }
