@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "optimizers/levy.hpp"
 #include "optimizers/msa.hpp"
 #include "optimizers/optimizer.hpp"
 #include "tests/support/test_problems.hpp"
@@ -377,6 +378,111 @@ TEST(MsaMoves, StrikeMovesEveryComponentByOneFractionTowardTheBest) {
         ++checked;
     }
     EXPECT_GT(checked, 30);
+}
+
+TEST(MsaMoves, ArchiveResamplingIsCentredOnTheArchiveWithinMTimesTheBox) {
+    // Eq. 8: x_j = bA_j + (2 r2 - 1) m (lb_j + U (ub_j - lb_j)): the last factor
+    // is a box point, so |x_j - bA_j| <= m max(|lb_j|, |ub_j|) = 0.1 * 100 at
+    // t = 0.9 T (a width (ub - lb) would allow 20). Archive (row 0) in [-10, 10].
+    Fixture fx(8, 6, 1000, 10, 21);
+    auto& S = fx.S;
+    S.set_t(900);
+    S.begin_generation(fx.rng);
+    const std::vector<double> bA(S.archive().member(0).begin(), S.archive().member(0).end());
+    std::vector<double> cand(6);
+    int seen = 0;
+    double widest = 0;
+    for (int k = 0; k < 4000; ++k) {
+        if (S.main_candidate(k % 8, fx.rng, cand).move != Move::AmbushResample) continue;
+        ++seen;
+        for (int j = 0; j < 6; ++j) widest = std::max(widest, std::abs(cand[j] - bA[j]));
+    }
+    EXPECT_GT(seen, 200);
+    EXPECT_LE(widest, 0.1 * 100 + 1e-9);
+    EXPECT_GT(widest, 0.1 * 100 * 0.9);  // and the bound is reached
+}
+
+TEST(MsaMoves, StrikeUsesTheBestUpdatedWithinTheSweep) {
+    // Steady state (§9): a new best-so-far from select() is the target of the
+    // very next strike.
+    Settings st;
+    st.a = 0;
+    Fixture fx(8, 4, 1000, 10, 3, st);
+    auto& S = fx.S;
+    S.begin_generation(fx.rng);
+    const std::vector<double> nb{1.5, -2.5, 3.5, -4.5};
+    ASSERT_TRUE(S.select(7, nb, 1.0, fx.rng));
+    std::vector<double> cand(4);
+    int checked = 0;
+    for (int k = 0; k < 3000 && checked < 50; ++k) {
+        const int i = k % 7;
+        const auto info = S.main_candidate(i, fx.rng, cand);
+        if (info.move != Move::Attack || info.retry_components != 0) continue;
+        const double f0 = (cand[0] - S.row(i)[0]) / (nb[0] - S.row(i)[0]);
+        for (int j = 1; j < 4; ++j) EXPECT_NEAR((cand[j] - S.row(i)[j]) / (nb[j] - S.row(i)[j]), f0, 1e-7);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 50);
+}
+
+TEST(MsaMoves, MainSweepRecordsTheStaleR2AndM) {
+    // §5 C: m = 1 - t/T of the last main-sweep individual; the cannibalism
+    // sweep leaves both unchanged.
+    Fixture fx(6, 3, 1000);
+    auto& S = fx.S;
+    S.set_t(250);
+    S.begin_generation(fx.rng);
+    std::vector<double> cand(3);
+    S.main_candidate(2, fx.rng, cand);
+    EXPECT_DOUBLE_EQ(S.last_m(), 0.75);
+    const double r2 = S.last_r2();
+    EXPECT_GE(r2, 0.0);
+    EXPECT_LT(r2, 1.0);
+    S.set_t(260);
+    for (int i = 0; i < 6; ++i) S.cannibal_candidate(i, fx.rng, cand);
+    EXPECT_EQ(S.last_r2(), r2);
+    EXPECT_DOUBLE_EQ(S.last_m(), 0.75);
+    S.main_candidate(3, fx.rng, cand);
+    EXPECT_DOUBLE_EQ(S.last_m(), 0.74);
+}
+
+TEST(MsaMoves, LevyMatrixOncePerGenerationScaledByOneTwentieth) {
+    // §5 A: RL = 0.05 Lévy(N x D), drawn by begin_generation only.
+    Fixture fx(10, 5, 1000);
+    auto& S = fx.S;
+    Rng copy = fx.rng;
+    S.begin_generation(fx.rng);
+    const mh::LevyStep levy(1.5);
+    for (double r : S.levy_matrix()) EXPECT_EQ(r, 0.05 * levy.step(copy));
+    EXPECT_EQ(copy.state(), fx.rng.state());
+    EXPECT_EQ(S.levy_matrix().size(), 50u);
+    const std::vector<double> rl(S.levy_matrix().begin(), S.levy_matrix().end());
+    std::vector<double> cand(5);
+    for (int i = 0; i < 10; ++i) S.main_candidate(i, fx.rng, cand);
+    EXPECT_TRUE(std::equal(rl.begin(), rl.end(), S.levy_matrix().begin()));
+    EXPECT_DOUBLE_EQ(S.a2(), -1.0);  // a2 = -1 - t/T at t = 0
+}
+
+TEST(MsaMoves, CandidatesStayInsideTheBox) {
+    // Every move ends with the re-sampling of §6, at every stage of the run.
+    Fixture fx(8, 5, 1000);
+    auto& S = fx.S;
+    std::vector<double> cand(5);
+    for (double t : {0.0, 400.0, 999.0}) {
+        S.set_t(t);
+        S.begin_generation(fx.rng);
+        S.set_stale(0.5, 1 - t / 1000);
+        for (int k = 0; k < 2000; ++k) {
+            if (k % 2)
+                S.main_candidate(k % 8, fx.rng, cand);
+            else
+                S.cannibal_candidate(k % 8, fx.rng, cand);
+            for (double v : cand) {
+                ASSERT_GE(v, -100.0);
+                ASSERT_LE(v, 100.0);
+            }
+        }
+    }
 }
 
 // ------------------------------------------------------------------ runs: §2, §8.3
