@@ -352,7 +352,127 @@ TEST(EefoSearch, LastIterationHuntingAndRestingShapes) {
     EXPECT_GT(seen[static_cast<std::size_t>(Phase::Migrating)], 60);
 }
 
+TEST(EefoSearch, MigratingUsesTheAbsoluteLevyStepScaledByOneHundredth) {
+    // At It = T_max (α = β = 0): R = Z, H_r = prey, so
+    // v = -r5 Z + r6 prey - L ⊙ (prey - x_i) with L_d = 0.01 |Lévy_d| >= 0.
+    // The draws after the phase choice are rn, rd, r, r', D Lévy steps, r5, r6.
+    Fixture fx(6, 4, 30, 10, 44);
+    auto& S = fx.S;
+    S.begin_iteration(30);
+    const std::vector<double> prey(S.prey().begin(), S.prey().end());
+    const mh::LevyStep levy(1.5);
+    std::vector<double> cand(4);
+    int checked = 0;
+    for (int k = 0; k < 3000 && checked < 40; ++k) {
+        const int i = k % 5;
+        Rng copy = fx.rng;
+        if (S.candidate(i, fx.rng, cand) != Phase::Migrating) continue;
+        // Replay the draws: E, k and the permutation of B, the two-draw choice.
+        copy.next();
+        copy.next();
+        for (int q = 4; q > 1; --q) copy.below(static_cast<std::size_t>(q));
+        copy.next();
+        copy.next();
+        const auto rn = copy.below(6);
+        const auto rd = copy.below(4);
+        copy.next();  // r (α = 0)
+        copy.next();  // r' (β = 0)
+        std::array<double, 4> L{};
+        for (auto& l : L) l = 0.01 * std::abs(levy.step(copy));
+        const double r5 = copy.uniform(), r6 = copy.uniform();
+        const double z = S.row(static_cast<int>(rn))[rd];
+        bool repaired = false;
+        for (int d = 0; d < 4; ++d) {
+            const double v = -r5 * z + r6 * prey[d] - L[static_cast<std::size_t>(d)] * (prey[d] - S.row(i)[d]);
+            if (v < -100 || v > 100) {
+                repaired = true;
+                continue;
+            }
+            EXPECT_NEAR(cand[d], v, 1e-12 * (1 + std::abs(v)));
+        }
+        if (!repaired) {
+            EXPECT_EQ(copy.state(), fx.rng.state());
+        }
+        ++checked;
+    }
+    EXPECT_EQ(checked, 40);
+}
+
+TEST(EefoSearch, InteractingWithARandomPointPerDimensionOrScalar) {
+    // Equal values (no partner strictly better): v = x_i + n1 B ⊙ (xr - x_j),
+    // with xr_d = lb_d + u_d (ub_d - lb_d), one u per dimension (reference) or
+    // one u for all (§7 item 5). Replays the draws: E, k, the permutation of B,
+    // j, n1, p, then xr.
+    for (auto mode : {RandomPoint::PerDimension, RandomPoint::Scalar}) {
+        Settings st;
+        st.random_point = mode;
+        Fixture fx(5, 6, 100, 10, 3, st, std::vector<double>(5, 1.0));
+        auto& S = fx.S;
+        S.begin_iteration(1);
+        std::vector<double> cand(6);
+        int checked = 0;
+        for (int k = 0; k < 600; ++k) {
+            const int i = k % 5;
+            Rng copy = fx.rng;
+            if (S.candidate(i, fx.rng, cand) != Phase::Interacting) continue;
+            copy.next();  // E
+            copy.next();  // k
+            for (int q = 6; q > 1; --q) copy.below(static_cast<std::size_t>(q));
+            auto j = static_cast<int>(copy.below(4));
+            if (j >= i) ++j;
+            const double n1 = copy.normal();
+            if (copy.uniform() > 0.5) continue;  // the mean, not xr
+            std::vector<double> xr(6);
+            const double r = mode == RandomPoint::Scalar ? copy.uniform() : 0.0;
+            for (auto& v : xr) v = -100 + (mode == RandomPoint::Scalar ? r : copy.uniform()) * 200;
+            std::vector<double> v(6);
+            bool inside = true;
+            for (int d = 0; d < 6; ++d) {
+                v[d] = S.row(i)[d] + n1 * S.direction()[static_cast<std::size_t>(d)] * (xr[d] - S.row(j)[d]);
+                inside = inside && v[d] >= -100 && v[d] <= 100;
+            }
+            if (!inside) continue;  // repaired components: not checked here
+            for (int d = 0; d < 6; ++d) EXPECT_EQ(cand[d], v[d]);
+            EXPECT_EQ(copy.state(), fx.rng.state());  // no draw left unaccounted
+            ++checked;
+        }
+        EXPECT_GT(checked, 50);
+    }
+}
+
+TEST(EefoSearch, SequentialRunKeepsValuesMonotoneAndThePreyTheBestEver) {
+    // §8.2 monotonicity, §6: the prey always equals the minimum over all evaluations.
+    mh::test::ShiftedSphere p(5);
+    mh::EvalContext ctx(p, 9, {.max_fes = 3000, .population = 20});
+    Settings st;
+    const long long t_max = iterations(3000, 20);
+    Search S(st, ctx.lower(), ctx.upper(), 20, t_max);
+    S.initialise_positions(ctx.rng());
+    std::vector<double> f(20), cand(5);
+    ctx.evaluate_batch(S.positions(), f);
+    S.set_initial_values(f);
+    EXPECT_EQ(S.best_value(), ctx.best_value());
+    for (long long it = 1; it <= t_max; ++it) {
+        S.begin_iteration(it);
+        for (int i = 0; i < 20; ++i) {
+            const double before = S.fitness(i), best_before = S.best_value();
+            S.candidate(i, ctx.rng(), cand);
+            for (double v : cand) {
+                ASSERT_GE(v, -100);
+                ASSERT_LE(v, 100);
+            }
+            S.select(i, cand, ctx.evaluate(cand));
+            ASSERT_LE(S.fitness(i), before);
+            ASSERT_LE(S.best_value(), best_before);
+            ASSERT_EQ(S.best_value(), ctx.best_value());
+        }
+    }
+    EXPECT_EQ(ctx.used(), 3000);
+    EXPECT_EQ(p.evaluate(S.prey()), S.best_value());
+}
+
 // ------------------------------------------------------------------ runs
+
 
 struct RunResult {
     double best;
@@ -384,6 +504,17 @@ TEST(EefoRun, SpendsNPlusNTimesTMax) {
             for (auto c : r.stats.phases) moves += c;
             EXPECT_EQ(moves, n * t_max);
         }
+}
+
+TEST(EefoRun, SynchronousUpdateIsADifferentAlgorithmWithTheSameBudget) {
+    mh::test::ShiftedSphere p(10);
+    Settings sync;
+    sync.update = Update::Synchronous;
+    const auto a = run_eefo(p, 10000, 100, 1);
+    const auto b = run_eefo(p, 10000, 100, 1, sync);
+    EXPECT_EQ(a.used, b.used);
+    EXPECT_NE(a.best, b.best);
+    EXPECT_LT(b.best, 5.0);
 }
 
 TEST(EefoRun, RejectsASingleEel) {
