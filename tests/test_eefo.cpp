@@ -440,6 +440,65 @@ TEST(EefoSearch, InteractingWithARandomPointPerDimensionOrScalar) {
     }
 }
 
+TEST(EefoSearch, RestingAndHuntingReplayExactly) {
+    // §5(e) at It = 10 of 30, replaying the draws of §9 item 2 in the order of
+    // §5: E, k, permutation, s1 (, s2), then
+    //   resting: r2 (α), rn, rd, n2, c:  R = Z + α |Z - prey|, v = R + n2 (R - c x_i);
+    //   hunting: r3 (β), r4 (η), c:      H = prey + β |x̄ - prey|, v = H + η (H - c x_i).
+    // Population in [-10, 10], so the few repaired candidates are skipped.
+    Fixture fx(6, 4, 30, 10, 52);
+    auto& S = fx.S;
+    S.begin_iteration(10);
+    const double amp = 2 * (std::numbers::e - std::exp(10.0 / 30));
+    const std::vector<double> prey(S.prey().begin(), S.prey().end());
+    std::vector<double> mean(4, 0.0);
+    for (int k = 0; k < 6; ++k)
+        for (int d = 0; d < 4; ++d) mean[d] += S.row(k)[d] / 6;
+    std::vector<double> cand(4), v(4);
+    std::array<int, kPhaseCount> checked{};
+    for (int k = 0; k < 3000; ++k) {
+        const int i = k % 5;
+        Rng copy = fx.rng;
+        const Phase p = S.candidate(i, fx.rng, cand);
+        if (p != Phase::Resting && p != Phase::Hunting) continue;
+        const double E = energy_amplitude(10, 30) * -std::log(1 - copy.uniform());
+        ASSERT_LE(E, 1.0);
+        copy.next();  // k
+        for (int q = 4; q > 1; --q) copy.below(static_cast<std::size_t>(q));
+        const double s1 = copy.uniform();
+        if (p == Phase::Resting) {
+            ASSERT_LT(s1, 1.0 / 3);
+            const double alpha = amp * std::sin(2 * Rng::kPi * copy.uniform());
+            const auto rn = copy.below(6);
+            const auto rd = copy.below(4);
+            const double z = S.row(static_cast<int>(rn))[rd];
+            const double n2 = copy.normal();
+            const double c = copy.uniform() < 0.5 ? 0.0 : 1.0;
+            for (int d = 0; d < 4; ++d) {
+                const double R = z + alpha * std::abs(z - prey[d]);
+                v[d] = R + n2 * (R - c * S.row(i)[d]);
+            }
+        } else {
+            ASSERT_GE(s1, 1.0 / 3);
+            ASSERT_LE(copy.uniform(), 2.0 / 3);  // s2
+            const double beta = amp * std::sin(2 * Rng::kPi * copy.uniform());
+            const double r4 = copy.uniform();
+            const double eta = std::exp(r4 * (1.0 - 10) / 30) * std::cos(2 * Rng::kPi * r4);
+            const double c = copy.uniform() < 0.5 ? 0.0 : 1.0;
+            for (int d = 0; d < 4; ++d) {
+                const double H = prey[d] + beta * std::abs(mean[d] - prey[d]);
+                v[d] = H + eta * (H - c * S.row(i)[d]);
+            }
+        }
+        if (!std::all_of(v.begin(), v.end(), [](double x) { return x >= -100 && x <= 100; })) continue;
+        for (int d = 0; d < 4; ++d) EXPECT_NEAR(cand[d], v[d], 1e-12 * (1 + std::abs(v[d])));
+        EXPECT_EQ(copy.state(), fx.rng.state());
+        ++checked[static_cast<std::size_t>(p)];
+    }
+    EXPECT_GT(checked[static_cast<std::size_t>(Phase::Resting)], 100);
+    EXPECT_GT(checked[static_cast<std::size_t>(Phase::Hunting)], 100);
+}
+
 TEST(EefoSearch, SequentialRunKeepsValuesMonotoneAndThePreyTheBestEver) {
     // §8.2 monotonicity, §6: the prey always equals the minimum over all evaluations.
     mh::test::ShiftedSphere p(5);

@@ -485,6 +485,99 @@ TEST(MsaMoves, CandidatesStayInsideTheBox) {
     }
 }
 
+TEST(MsaMoves, AttackReplaysInTheSpecsOrderOfDraws) {
+    // §5 B.1 draws l, bA, (a1, b, c) until pairwise distinct with i, r1, r2,
+    // r3, t2; B.2 u >= p; B.4 per component q, then Eq. 14 or Eqs. 12-13 and,
+    // if r2 < Pf, Eq. 15 with a fresh U; B.5 repair. Replayed from a copy of
+    // the generator at t = 0.3 T (Pf = 0.35, a2 = -1.3), population in [-10, 10].
+    Fixture fx(7, 5, 1000, 10, 61);
+    auto& S = fx.S;
+    S.set_t(300);
+    S.begin_generation(fx.rng);
+    const std::vector<double> best(S.best().begin(), S.best().end());
+    const std::vector<double> bA(S.archive().member(0).begin(), S.archive().member(0).end());
+    std::vector<double> cand(5), v(5);
+    int checked = 0, perturbed = 0;
+    for (int k = 0; k < 4000; ++k) {
+        const int i = k % 7;
+        Rng copy = fx.rng;
+        const auto info = S.main_candidate(i, fx.rng, cand);
+        if (info.move != Move::Attack) continue;
+        const double l = (-1.3 - 1) * copy.uniform() + 1;
+        copy.next();  // bA: randi(1)
+        std::size_t a1, b, c;
+        const auto I = static_cast<std::size_t>(i);
+        do {
+            a1 = copy.below(7);
+            b = copy.below(7);
+            c = copy.below(7);
+        } while (a1 == I || b == I || c == I || a1 == b || a1 == c || b == c);
+        const double r1 = copy.uniform(), r2 = copy.uniform();
+        copy.next();     // r3
+        copy.normal();   // t2
+        ASSERT_GE(copy.uniform(), 0.5);  // attack
+        const double vs = 1 / (1 + std::exp(6 * l));
+        for (int j = 0; j < 5; ++j) {
+            const double x = S.row(i)[j];
+            if (copy.uniform() < r2) {
+                v[j] = x + r1 * (S.row(static_cast<int>(a1))[j] - S.row(static_cast<int>(b))[j]);
+            } else {
+                v[j] = (x + best[j]) / 2 + vs * (best[j] - x);
+                if (r2 < 0.35)
+                    v[j] += std::exp(2 * l) * std::cos(2 * Rng::kPi * l) * std::abs(v[j] - bA[j]) +
+                            (copy.uniform() * 2 - 1) * 200;
+            }
+        }
+        EXPECT_EQ(info.strike_perturbed, r2 < 0.35);
+        bool inside = true;
+        for (int j = 0; j < 5; ++j) {
+            if (v[j] < -100 || v[j] > 100) {
+                inside = false;
+                copy.next();  // the repair's U
+                EXPECT_GE(cand[j], -100);
+                EXPECT_LE(cand[j], 100);
+            } else {
+                EXPECT_NEAR(cand[j], v[j], 1e-12 * (1 + std::abs(v[j])));
+            }
+        }
+        EXPECT_EQ(copy.state(), fx.rng.state());
+        perturbed += info.strike_perturbed && inside;
+        ++checked;
+    }
+    EXPECT_GT(checked, 1500);
+    EXPECT_GT(perturbed, 50);
+}
+
+TEST(MsaMoves, MatingReplaysExactly) {
+    // §5 C.1-2: l, r1, r3, q1 < q2, then the binary vector (D uniforms, then D),
+    // then per j a fresh U used only where U_j = 0: z - U (x_ij - z), z = X[0][0].
+    Fixture fx(6, 5, 1000, 10, 71);
+    auto& S = fx.S;
+    S.begin_generation(fx.rng);
+    std::vector<double> cand(5);
+    int checked = 0;
+    const double z = S.row(0)[0];
+    for (int k = 0; k < 1000; ++k) {
+        const int i = 1 + k % 5;
+        Rng copy = fx.rng;
+        if (S.cannibal_candidate(i, fx.rng, cand).move != Move::Mating) continue;
+        for (int q = 0; q < 3; ++q) copy.next();  // l, r1, r3
+        const double q1 = copy.uniform(), q2 = copy.uniform();
+        ASSERT_LT(q1, q2);
+        std::array<double, 5> ua{}, ub{};
+        for (auto& u : ua) u = copy.uniform();
+        for (auto& u : ub) u = copy.uniform();
+        for (int j = 0; j < 5; ++j) {
+            const double u = copy.uniform();
+            const double x = S.row(i)[j];
+            EXPECT_EQ(cand[j], ua[static_cast<std::size_t>(j)] > ub[static_cast<std::size_t>(j)] ? x : z - u * (x - z));
+        }
+        EXPECT_EQ(copy.state(), fx.rng.state());  // no repair in [-10, 10]
+        ++checked;
+    }
+    EXPECT_GT(checked, 300);
+}
+
 // ------------------------------------------------------------------ runs: §2, §8.3
 
 struct RunResult {
