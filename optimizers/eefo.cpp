@@ -145,8 +145,10 @@ Phase Search::candidate(int i, Rng& rng, std::span<double> cand) {
     const double amp = scale_amplitude(it_, t_max_);
 
     if (e_ > 1.0) {  // (d) interacting (exploration)
+        // Draws in the spec's order j, n1, p, xr. (The reference's expression
+        // order would be j, p, xr, n1: the same distribution, another stream.)
         auto j = static_cast<int>(rng.below(static_cast<std::size_t>(n_ - 1)));
-        if (j >= i) ++j;  // uniform over {0 .. N-1} \ {i}
+        if (j >= i) ++j;  // uniform over {0 .. N-1} \ {i}, as K(randi(N-1))
         const double n1 = rng.normal();
         const double p = rng.uniform();
         std::span<const double> target;  // x̄ or xr

@@ -70,6 +70,7 @@ Phase choose_exploitation(PhaseChoice c, Rng& rng);
 void resample_out_of_range(std::span<double> x, std::span<const double> lb, std::span<const double> ub, Rng& rng);
 
 // The state of one run: eels, their values, the prey (best-so-far), It, T_max.
+// The bounds lb, ub are viewed, not copied: they must outlive the Search.
 class Search {
 public:
     Search(const Settings& s, std::span<const double> lb, std::span<const double> ub, int n, long long t_max);

@@ -101,7 +101,8 @@ struct MoveInfo {
 };
 
 // The state of one run: population (= personal bests, §6), their values,
-// best-so-far, archive, counter t and budget T.
+// best-so-far, archive, counter t and budget T. The bounds lb, ub are viewed,
+// not copied: they must outlive the Search.
 class Search {
 public:
     Search(const Settings& s, std::span<const double> lb, std::span<const double> ub, int n, double T);
