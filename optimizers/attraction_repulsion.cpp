@@ -1,0 +1,75 @@
+// The attraction-repulsion operator; see attraction_repulsion.hpp.
+#include "optimizers/attraction_repulsion.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mh {
+
+void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S) {
+    for (std::size_t i = 0; i < n; ++i) {
+        S[i * n + i] = 0.0;
+        const double* xi = X.data() + i * d;
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const double* xj = X.data() + j * d;
+            double s = 0.0;
+            for (std::size_t c = 0; c < d; ++c) {
+                const double t = xi[c] - xj[c];
+                s += t * t;
+            }
+            S[i * n + j] = s;
+            S[j * n + i] = s;
+        }
+    }
+}
+
+void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
+                          std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
+                          std::vector<std::size_t>& scratch) {
+    const std::size_t n = F.size();
+    std::fill(out.begin(), out.end(), 0.0);
+    const double dmax = *std::max_element(dist_row.begin(), dist_row.end());
+    if (!(dmax > 0.0) || k <= 1) return;  // degenerate row (AROA.md 5.1), or only i itself
+    // The k-th smallest entry under the order (distance, index), which is the
+    // order of a stable ascending sort; membership is then (dist_j, j) <= that.
+    std::size_t last = n - 1;  // index of the k-th smallest
+    double last_dist = 0.0;
+    const bool everyone = k >= n;
+    if (!everyone) {
+        scratch.resize(n);
+        std::iota(scratch.begin(), scratch.end(), std::size_t{0});
+        auto less = [&](std::size_t a, std::size_t b) {
+            return dist_row[a] < dist_row[b] || (dist_row[a] == dist_row[b] && a < b);
+        };
+        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch.end(), less);
+        last = scratch[k - 1];
+        last_dist = dist_row[last];
+    }
+    const double* pi = P.data() + i * d;
+    const double fi = F[i];
+    // Sum in index order (a defined order, whatever the library's nth_element does).
+    for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;  // contributes the zero vector
+        if (!everyone && !(dist_row[j] < last_dist || (dist_row[j] == last_dist && j <= last))) continue;
+        const double s = F[j] > fi ? 1.0 : (F[j] < fi ? -1.0 : 0.0);
+        if (s == 0.0) continue;
+        const double w = scale * s * (1.0 - dist_row[j] / dmax);
+        const double* pj = P.data() + j * d;
+        for (std::size_t c = 0; c < d; ++c) out[c] += (pi[c] - pj[c]) * w;
+    }
+}
+
+void nearest_neighbours(std::span<const double> dist_row, std::size_t k, std::span<std::size_t> out,
+                        std::vector<std::size_t>& scratch) {
+    const std::size_t n = dist_row.size();
+    k = std::min(k, n);
+    scratch.resize(n);
+    std::iota(scratch.begin(), scratch.end(), std::size_t{0});
+    auto less = [&](std::size_t a, std::size_t b) {
+        return dist_row[a] < dist_row[b] || (dist_row[a] == dist_row[b] && a < b);
+    };
+    std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end(), less);
+    std::copy_n(scratch.begin(), k, out.begin());
+}
+
+}  // namespace mh

@@ -1,0 +1,42 @@
+// AROA's attraction-repulsion operator (../shared/specs/algorithms/AROA.md
+// section 5.1), shared by AROA and SiMIDCS (SiMIDCS.md section 5.5 step 2,
+// Eq. 58). One definition, used by both:
+//
+//   n_i = scale * sum_{j in Nb_i} (p_i - p_j) * (1 - dist_ij / max_m dist_im) * sign(F_j - F_i)
+//
+//  * dist is a row of pairwise distances on P: squared Euclidean in both
+//    reference codes (SiMIDCS's "euclidean" reading passes plain distances);
+//  * the maximum is over the whole row (all N individuals);
+//  * Nb_i = the k smallest entries of the row under a stable ascending sort
+//    (ties go to the lower index); it contains i itself (distance 0), which
+//    contributes nothing;
+//  * sign(0) = 0; if the row maximum is 0 (all points coincide) n_i = 0;
+//  * scale: AROA c/N (c = 0.95); SiMIDCS beta/N (beta = 2.375, Eq. 57).
+//    A negative scale gives the flipped sign sign(F_i - F_j).
+// Deterministic: no random number is drawn.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace mh {
+
+// S[i*n + j] = ||X_i - X_j||^2 for the n rows of X (row-major, d columns);
+// computed from coordinate differences (exact zero diagonal, no cancellation).
+void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S);
+
+// Adds nothing, writes out (size d) = n_i as defined above. P row-major (n rows),
+// F size n, dist_row size n, 1 <= k <= n. `scratch` is resized to n on demand
+// (no allocation once it has that size).
+void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
+                          std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
+                          std::vector<std::size_t>& scratch);
+
+// The k nearest rows of a distance row: the first k indices of a stable
+// ascending sort (ties by index), written to out[0..k) in that order.
+// `scratch` is resized to the row length on demand.
+void nearest_neighbours(std::span<const double> dist_row, std::size_t k, std::span<std::size_t> out,
+                        std::vector<std::size_t>& scratch);
+
+}  // namespace mh
