@@ -93,7 +93,8 @@ void AROA::minimise(EvalContext& ctx) {
 
     std::vector<double> X(N * D), F(N), Xmem(N * D), Fmem(N), Dist(N * N), Xpre(N * D), mask(N * D);
     std::vector<double> nvec(D), range(D), x_best(D);
-    std::vector<std::size_t> scratch(N), nb(N);
+    std::vector<std::size_t> nb(N), nb_scratch(N);
+    std::vector<double> scratch(N);
     std::vector<int> pi1(N), pi2(N);
     for (std::size_t d = 0; d < D; ++d) range[d] = ub[d] - lb[d];
     double f_best = std::numeric_limits<double>::infinity();
@@ -172,7 +173,7 @@ void AROA::minimise(EvalContext& ctx) {
                         // A working roulette with weights max - F over the candidates.
                         std::span<const std::size_t> cand;
                         if (guide_ == "roulette-neighbours") {
-                            nearest_neighbours(dist_row, k, nb, scratch);
+                            nearest_neighbours(dist_row, k, nb, nb_scratch);
                         } else {
                             std::iota(nb.begin(), nb.begin() + static_cast<std::ptrdiff_t>(k), std::size_t{0});
                         }

@@ -25,35 +25,41 @@ void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size
 
 void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
                           std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
-                          std::vector<std::size_t>& scratch) {
+                          std::vector<double>& scratch) {
     const std::size_t n = F.size();
     std::fill(out.begin(), out.end(), 0.0);
     const double dmax = *std::max_element(dist_row.begin(), dist_row.end());
     if (!(dmax > 0.0) || k <= 1) return;  // degenerate row (AROA.md 5.1), or only i itself
-    // The k-th smallest entry under the order (distance, index), which is the
-    // order of a stable ascending sort; membership is then (dist_j, j) <= that.
-    std::size_t last = n - 1;  // index of the k-th smallest
-    double last_dist = 0.0;
+    // Membership in the first k of a stable ascending sort: every entry below
+    // the k-th smallest value, and of the entries equal to it the lowest-index
+    // ones, as many as fit. One selection on the plain values finds it.
     const bool everyone = k >= n;
+    double threshold = dmax;
+    std::size_t ties_left = n;
     if (!everyone) {
-        scratch.resize(n);
-        std::iota(scratch.begin(), scratch.end(), std::size_t{0});
-        auto less = [&](std::size_t a, std::size_t b) {
-            return dist_row[a] < dist_row[b] || (dist_row[a] == dist_row[b] && a < b);
-        };
-        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch.end(), less);
-        last = scratch[k - 1];
-        last_dist = dist_row[last];
+        scratch.assign(dist_row.begin(), dist_row.end());  // no allocation once sized
+        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch.end());
+        threshold = scratch[k - 1];
+        std::size_t below = 0;
+        for (double v : dist_row) below += v < threshold;
+        ties_left = k - below;
     }
     const double* pi = P.data() + i * d;
     const double fi = F[i];
     // Sum in index order (a defined order, whatever the library's nth_element does).
     for (std::size_t j = 0; j < n; ++j) {
+        const double dj = dist_row[j];
+        if (!everyone) {
+            if (dj > threshold) continue;
+            if (dj == threshold) {
+                if (ties_left == 0) continue;
+                --ties_left;
+            }
+        }
         if (j == i) continue;  // contributes the zero vector
-        if (!everyone && !(dist_row[j] < last_dist || (dist_row[j] == last_dist && j <= last))) continue;
         const double s = F[j] > fi ? 1.0 : (F[j] < fi ? -1.0 : 0.0);
         if (s == 0.0) continue;
-        const double w = scale * s * (1.0 - dist_row[j] / dmax);
+        const double w = scale * s * (1.0 - dj / dmax);
         const double* pj = P.data() + j * d;
         for (std::size_t c = 0; c < d; ++c) out[c] += (pi[c] - pj[c]) * w;
     }

@@ -26,12 +26,12 @@ namespace mh {
 // computed from coordinate differences (exact zero diagonal, no cancellation).
 void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S);
 
-// Adds nothing, writes out (size d) = n_i as defined above. P row-major (n rows),
-// F size n, dist_row size n, 1 <= k <= n. `scratch` is resized to n on demand
-// (no allocation once it has that size).
+// Writes out (size d) = n_i as defined above. P row-major (n rows), F size n,
+// dist_row size n, 1 <= k <= n. `scratch` is resized to n on demand (no
+// allocation once it has that size).
 void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
                           std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
-                          std::vector<std::size_t>& scratch);
+                          std::vector<double>& scratch);
 
 // The k nearest rows of a distance row: the first k indices of a stable
 // ascending sort (ties by index), written to out[0..k) in that order.

@@ -151,7 +151,8 @@ void SiMIDCS::minimise(EvalContext& ctx) {
     // All buffers once per run; nothing is allocated inside the iterations.
     std::vector<double> X(N * D), f(N), Xm(N * D), S(N * N), fm(N), Xtmp(N * D), ftmp(N);
     std::vector<double> V(s_.generational ? N * D : D), fv(N), rp1(D), rp2(D), rp_old(2 * D, 0.0), C(D);
-    std::vector<std::size_t> order(N), scratch(N);
+    std::vector<std::size_t> order(N);
+    std::vector<double> scratch(N);
     std::vector<double> phi(N);
     for (int r = 1; r <= n; ++r) phi[static_cast<std::size_t>(r - 1)] = dcs::phi(r, n);
 

@@ -68,7 +68,7 @@ TEST(AROA, OperatorDirectionsInOneDimension) {
     // p = 0 (F 1), 1 (F 2), 3 (F 3); N = 3, c = 0.95: scale c/N.
     const std::vector<double> P = {0, 1, 3}, F = {1, 2, 3};
     std::vector<double> S(9), out(1);
-    std::vector<std::size_t> scratch;
+    std::vector<double> scratch;
     mh::squared_distance_matrix(P, 3, 1, S);
     const double scale = 0.95 / 3;
     // Point 1: the better point 0 (distance^2 1 of max 4) attracts: -(1 - 1/4) = -0.75; point 2 is farthest: 0.

@@ -232,7 +232,7 @@ TEST(AttractionRepulsion, HandComputedExample) {
     mh::squared_distance_matrix(P, 4, 2, S);
     EXPECT_EQ(S, (std::vector<double>{0, 1, 4, 10, 1, 0, 5, 5, 4, 5, 0, 10, 10, 5, 10, 0}));
     std::vector<double> out(2);
-    std::vector<std::size_t> scratch;
+    std::vector<double> scratch;
     // Row 0: Smax = 10; k = 3 -> {0, 1, 2}.
     // j = 1 better (sign -1), weight 0.9: -(p0-p1)*0.9 = (+0.9, 0)   (attraction)
     // j = 2 worse (sign +1), weight 0.6: (p0-p2)*0.6 = (0, -1.2)     (repulsion)
@@ -264,14 +264,14 @@ TEST(AttractionRepulsion, TiesGoToTheLowerIndexAndDegenerateRowsGiveZero) {
     const std::vector<double> P = {0, 0, 1, 0, 0, 1, -1, 0, 5, 0};
     const std::vector<double> F = {0, 1, 1, 1, 1};
     std::vector<double> S(25), out(2);
-    std::vector<std::size_t> scratch;
+    std::vector<double> scratch;
     mh::squared_distance_matrix(P, 5, 2, S);
     // k = 3 -> {0, 1, 2} (p3 loses the tie); weights 1 - 1/25 = 0.96.
     mh::attraction_repulsion(P, 2, F, 0, 3, std::span<const double>(S).first(5), 1.0, out, scratch);
     EXPECT_NEAR(out[0], -0.96, 1e-15);
     EXPECT_NEAR(out[1], -0.96, 1e-15);
-    std::vector<std::size_t> nb(3);
-    mh::nearest_neighbours(std::span<const double>(S).first(5), 3, nb, scratch);
+    std::vector<std::size_t> nb(3), nb_scratch;
+    mh::nearest_neighbours(std::span<const double>(S).first(5), 3, nb, nb_scratch);
     EXPECT_EQ(nb, (std::vector<std::size_t>{0, 1, 2}));
     // All points coincide: Smax = 0 -> zero (not NaN).
     const std::vector<double> Q(6, 2.5), G = {1, 2, 3};
@@ -279,6 +279,38 @@ TEST(AttractionRepulsion, TiesGoToTheLowerIndexAndDegenerateRowsGiveZero) {
     mh::squared_distance_matrix(Q, 3, 2, T);
     mh::attraction_repulsion(Q, 2, G, 1, 3, std::span<const double>(T).subspan(3, 3), 1.0, out, scratch);
     EXPECT_EQ(out, (std::vector<double>{0, 0}));
+}
+
+TEST(AttractionRepulsion, AgreesWithAStableSortDefinitionOnPopulationsWithTies) {
+    // Integer coordinates make many equal distances; the operator must match
+    // the literal definition (stable sort of the row, first k) for every i, k.
+    mh::Rng rng(21);
+    const std::size_t n = 12, d = 2;
+    std::vector<double> P(n * d), F(n), S(n * n), out(d), ref(d);
+    std::vector<double> scratch;
+    for (int rep = 0; rep < 20; ++rep) {
+        for (double& x : P) x = static_cast<double>(rng.below(4));
+        for (double& f : F) f = static_cast<double>(rng.below(3));
+        mh::squared_distance_matrix(P, n, d, S);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto row = std::span<const double>(S).subspan(i * n, n);
+            std::vector<std::size_t> idx(n);
+            for (std::size_t j = 0; j < n; ++j) idx[j] = j;
+            std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return row[a] < row[b]; });
+            const double dmax = *std::max_element(row.begin(), row.end());
+            for (std::size_t k = 1; k <= n; ++k) {
+                std::fill(ref.begin(), ref.end(), 0.0);
+                for (std::size_t q = 0; q < k && dmax > 0; ++q) {
+                    const std::size_t j = idx[q];
+                    const double sg = F[j] > F[i] ? 1 : (F[j] < F[i] ? -1 : 0);
+                    for (std::size_t c = 0; c < d; ++c)
+                        ref[c] += (P[i * d + c] - P[j * d + c]) * (1 - row[j] / dmax) * sg / static_cast<double>(n);
+                }
+                mh::attraction_repulsion(P, d, F, i, k, row, 1.0 / static_cast<double>(n), out, scratch);
+                for (std::size_t c = 0; c < d; ++c) ASSERT_NEAR(out[c], ref[c], 1e-13) << rep << " " << i << " " << k;
+            }
+        }
+    }
 }
 
 // ---- Section 5.4: the Linnik step ------------------------------------------

@@ -1,0 +1,74 @@
+// Per-iteration overhead of DCS, SiMIDCS and AROA on a trivially cheap
+// problem (f = sum x_d), at the CEC2022 setting N = 100, D = 10 and the UAV
+// setting N = 30, D = 3 (../shared/specs/uav.md section 4). One benchmark
+// iteration is one whole run of max_fes = 100 N evaluations; the counter
+// "per_iter" is the time of one optimizer iteration (N evaluations for DCS and
+// SiMIDCS, 2N for AROA), i.e. essentially the optimizer's own bookkeeping.
+// RandomSearch gives the framework's floor for N evaluations in batches.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "optimizers/attraction_repulsion.hpp"
+#include "optimizers/optimizer.hpp"
+
+namespace {
+
+class Linear final : public mh::Problem {
+public:
+    explicit Linear(int d)
+        : Problem("linear", std::vector<double>(static_cast<std::size_t>(d), -100.0),
+                  std::vector<double>(static_cast<std::size_t>(d), 100.0), std::nullopt) {}
+    double evaluate(std::span<const double> x) const override {
+        double s = 0;
+        for (double v : x) s += v;
+        return s;
+    }
+    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
+        const auto d = static_cast<std::size_t>(dim());
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
+    }
+};
+
+void run(benchmark::State& state, const char* name, double evals_per_iteration_factor) {
+    const int n = static_cast<int>(state.range(0));
+    const int d = static_cast<int>(state.range(1));
+    const long long max_fes = 100LL * n;
+    Linear p(d);
+    auto opt = mh::Registry::instance().create(name);
+    std::uint64_t seed = 1;
+    for (auto _ : state) {
+        mh::EvalContext ctx(p, seed++, {.max_fes = max_fes, .population = n});
+        mh::run_optimizer(*opt, ctx);
+        benchmark::DoNotOptimize(ctx.best_value());
+    }
+    const double iterations = static_cast<double>(max_fes - n) / (evals_per_iteration_factor * n);
+    state.counters["per_iter"] =
+        benchmark::Counter(iterations, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_SiMIDCS(benchmark::State& s) { run(s, "SiMIDCS", 1); }
+void BM_DCS(benchmark::State& s) { run(s, "DCS", 1); }
+void BM_AROA(benchmark::State& s) { run(s, "AROA", 2); }
+void BM_RandomSearch(benchmark::State& s) { run(s, "RandomSearch", 1); }
+
+BENCHMARK(BM_SiMIDCS)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DCS)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AROA)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RandomSearch)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
+
+// The O(N^2 D) squared-distance matrix alone.
+void BM_SquaredDistanceMatrix(benchmark::State& state) {
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const auto d = static_cast<std::size_t>(state.range(1));
+    std::vector<double> X(n * d), S(n * n);
+    mh::Rng rng(1);
+    for (double& x : X) x = rng.uniform(-100, 100);
+    for (auto _ : state) {
+        mh::squared_distance_matrix(X, n, d, S);
+        benchmark::DoNotOptimize(S.data());
+    }
+}
+BENCHMARK(BM_SquaredDistanceMatrix)->Args({100, 10})->Args({30, 3});
+
+}  // namespace
