@@ -361,6 +361,189 @@ TEST(Linnik, DrawsFourUniformsInOrderAndIsSymmetric) {
     EXPECT_NEAR(mag[n / 2] / 0.0296161, 1.0, 0.03);
 }
 
+// ---- Sections 5.2-5.5: the first iteration replayed from the random stream ----
+//
+// A transcription of the spec's per-individual update, written out step by
+// step in the spec's draw order, against the evaluations the optimizer makes.
+// It pins the order of the random draws of the High, Average and Low moves.
+
+struct Replay {
+    const mh::Problem& p;
+    int n, d;
+    std::vector<double> X, f;
+    mh::Rng rng;
+    std::size_t g = 0;
+    long long t = 1, t_max = 1;
+
+    Replay(const mh::Problem& prob, int n_, std::uint64_t seed, long long max_fes)
+        : p(prob), n(n_), d(prob.dim()), rng(seed), t_max(max_fes / n_) {
+        const auto u = mh::halton::rr2_points(static_cast<std::size_t>(n), d, 1000, 100);
+        X.resize(u.size());
+        for (std::size_t k = 0; k < u.size(); ++k) {
+            const std::size_t j = k % static_cast<std::size_t>(d);
+            X[k] = p.lower()[j] + u[k] * (p.upper()[j] - p.lower()[j]);
+        }
+        for (int i = 0; i < n; ++i) f.push_back(p.evaluate(row(i)));
+        // 5.1: stable sort by fitness.
+        std::vector<int> idx(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i;
+        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return f[static_cast<std::size_t>(a)] < f[static_cast<std::size_t>(b)]; });
+        std::vector<double> X2, f2;
+        for (int i : idx) {
+            X2.insert(X2.end(), row(i).begin(), row(i).end());
+            f2.push_back(f[static_cast<std::size_t>(i)]);
+        }
+        X = X2;
+        f = f2;
+    }
+    std::span<const double> row(int i) const { return std::span<const double>(X).subspan(static_cast<std::size_t>(i * d), static_cast<std::size_t>(d)); }
+    double x(int i, int j) const { return X[static_cast<std::size_t>(i * d + j)]; }
+    int pick(int lo, int hi, std::initializer_list<int> ex) {  // 1-based, rejection
+        for (;;) {
+            const int r = lo + static_cast<int>(rng.below(static_cast<std::size_t>(hi - lo + 1)));
+            if (std::find(ex.begin(), ex.end(), r) == ex.end()) return r;
+        }
+    }
+    // Trial of 0-based index i; Xm, S, k: the iteration snapshot.
+    std::vector<double> trial(int i, const std::vector<double>& Xm, const std::vector<double>& S, int k, double pc) {
+        const int rank = i + 1;
+        const double phi = 0.25 + 0.55 * std::sqrt(double(rank) / n);
+        const double ua = rng.uniform(), ub = rng.uniform();
+        const double eta = (std::round(ua * phi) + (ub <= phi)) / 2;
+        const int jr = static_cast<int>(rng.below(static_cast<std::size_t>(d)));
+        std::vector<double> v(row(i).begin(), row(i).end());
+        const auto lb = p.lower(), ubd = p.upper();
+        const int G = static_cast<int>(g);
+        if (rank > 0.95 * n && rng.uniform() < pc) {
+            const double theta = mh::Rng::kPi * rng.uniform();
+            const int c1 = static_cast<int>(rng.below(static_cast<std::size_t>(n)));
+            const int c2 = static_cast<int>(rng.below(static_cast<std::size_t>(n)));
+            const double u1 = rng.uniform(), u2 = rng.uniform();
+            const double T = double(t_max), tt = double(t);
+            const double a = u1 < u2 ? std::pow(tt / T, 2 / tt) : std::pow(1 - tt / T, 2 * tt / T);
+            std::vector<double> rp1(static_cast<std::size_t>(d)), rp2(static_cast<std::size_t>(d));
+            for (int j = 0; j < d; ++j) rp1[static_cast<std::size_t>(j)] = x(i, j) + a * std::cos(theta) * (x(c1, j) - x(c2, j));
+            for (int j = 0; j < d; ++j) {
+                const double u = rng.uniform(), u2b = rng.uniform();
+                rp2[static_cast<std::size_t>(j)] = x(i, j) + a * std::cos(theta) * (lb[static_cast<std::size_t>(j)] + u * (ubd[static_cast<std::size_t>(j)] - lb[static_cast<std::size_t>(j)])) * (u2b < 0.2);
+            }
+            for (auto* rp : {&rp2, &rp1}) {
+                const double c = rng.uniform(), c2b = rng.uniform();
+                for (int j = 0; j < d; ++j) {
+                    double& r = (*rp)[static_cast<std::size_t>(j)];
+                    const double lo = lb[static_cast<std::size_t>(j)], hi = ubd[static_cast<std::size_t>(j)];
+                    if (c < c2b) {
+                        if (r < lo || r > hi) r = lo + rng.uniform() * (hi - lo);
+                    } else {
+                        r = std::clamp(r, lo, hi);
+                    }
+                }
+            }
+            const int c3 = static_cast<int>(rng.below(static_cast<std::size_t>(n)));
+            const double q1 = rng.uniform(), q2 = rng.uniform();
+            const auto& P = q1 < q2 ? rp1 : rp2;
+            for (int j = 0; j < d; ++j) {
+                const double w1 = rng.uniform(), w2 = rng.uniform();
+                if (w1 > w2) {
+                    const double ra = rng.uniform(), rb = rng.uniform();
+                    v[static_cast<std::size_t>(j)] = x(i, j) + ra * (x(G, j) - x(i, j)) + rb * (P[static_cast<std::size_t>(j)] - x(c3, j));
+                }
+            }
+        } else if (rank <= 2) {
+            const int r1 = pick(1, n, {rank, G + 1}) - 1;
+            for (int j = 0; j < d; ++j)
+                if (rng.uniform() <= eta || j == jr) v[static_cast<std::size_t>(j)] = x(r1, j) + mh::linnik::step(rng);
+        } else {
+            const int r1 = pick(1, n, {rank, G + 1});
+            const int r2 = pick(mh::dcs::high_count(n) + 1, n, {rank, G + 1, r1});
+            const double omega = rng.uniform();
+            const double lambda = 0.1 + 0.518 * (1 - std::sqrt(double(t) / double(t_max)));
+            // C_i: the spec's formula with a stable sort of the snapshot row.
+            std::vector<int> idx(static_cast<std::size_t>(n));
+            for (int j = 0; j < n; ++j) idx[static_cast<std::size_t>(j)] = j;
+            auto Srow = [&](int j) { return S[static_cast<std::size_t>(i * n + j)]; };
+            std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return Srow(a) < Srow(b); });
+            double smax = 0;
+            for (int j = 0; j < n; ++j) smax = std::max(smax, Srow(j));
+            std::vector<double> C(static_cast<std::size_t>(d), 0.0);
+            for (int q = 0; q < k; ++q) {
+                const int j = idx[static_cast<std::size_t>(q)];
+                const double fj = f[static_cast<std::size_t>(j)], fi = f[static_cast<std::size_t>(i)];
+                const double sg = fj > fi ? 1 : (fj < fi ? -1 : 0);
+                for (int c = 0; c < d; ++c)
+                    C[static_cast<std::size_t>(c)] += (Xm[static_cast<std::size_t>(i * d + c)] - Xm[static_cast<std::size_t>(j * d + c)]) * (1 - Srow(j) / smax) * sg / n;
+            }
+            for (int j = 0; j < d; ++j) {
+                if (rng.uniform() <= eta || j == jr)
+                    v[static_cast<std::size_t>(j)] = x(G, j) + lambda * (x(r2 - 1, j) - x(i, j)) + omega * (x(r1 - 1, j) - x(i, j));
+                else
+                    v[static_cast<std::size_t>(j)] = x(i, j) + 2.375 * C[static_cast<std::size_t>(j)];
+            }
+        }
+        for (int j = 0; j < d; ++j) v[static_cast<std::size_t>(j)] = std::clamp(v[static_cast<std::size_t>(j)], lb[static_cast<std::size_t>(j)], ubd[static_cast<std::size_t>(j)]);
+        return v;
+    }
+    void keep(int i, const std::vector<double>& v) {  // 5.2 step 8
+        const double fv = p.evaluate(v);
+        if (fv <= f[static_cast<std::size_t>(i)]) {
+            std::copy(v.begin(), v.end(), X.begin() + i * d);
+            if (fv < f[g]) g = static_cast<std::size_t>(i);
+            f[static_cast<std::size_t>(i)] = fv;
+        }
+    }
+};
+
+void replay_first_iteration(const mh::Problem& p, int n, std::uint64_t seed, int trials, double pc) {
+    const long long max_fes = static_cast<long long>(n) * 10;  // T_max = 10, t = 1
+    Replay r(p, n, seed, max_fes);
+    const std::vector<double> Xm = r.X;
+    std::vector<double> S(static_cast<std::size_t>(n * n));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            double s = 0;
+            for (int c = 0; c < r.d; ++c) s += (r.x(i, c) - r.x(j, c)) * (r.x(i, c) - r.x(j, c));
+            S[static_cast<std::size_t>(i * n + j)] = s;
+        }
+    const int k = static_cast<int>(std::floor((1.0 - 1.0 / 10.0) * n)) + 1;
+    std::vector<double> expect;
+    for (int i = 0; i < trials; ++i) {
+        const auto v = r.trial(i, Xm, S, k, pc);
+        expect.insert(expect.end(), v.begin(), v.end());
+        r.keep(i, v);
+    }
+    mh::SiMIDCS opt(params({{"pc", std::to_string(pc)}}));
+    // The horizon must be the replay's T_max = 10: run with that max_fes, stop after `trials`.
+    struct Stop final : mh::EvalObserver {
+        long long at;
+        void on_evaluation(long long index, std::span<const double>, double) override {
+            if (index == at) throw mh::BudgetExhausted{};
+        }
+    } stop;
+    stop.at = n + trials;
+    mh::EvalContext ctx2(p, seed, {.max_fes = max_fes, .population = n});
+    Recorder rec2;
+    rec2.keep = static_cast<std::size_t>((n + trials) * p.dim());
+    ctx2.add_observer(&rec2);
+    ctx2.add_observer(&stop);
+    mh::run_optimizer(opt, ctx2);
+    ASSERT_EQ(rec2.points.size(), static_cast<std::size_t>((n + trials) * p.dim()));
+    const std::vector<double> got(rec2.points.begin() + n * p.dim(), rec2.points.end());
+    ASSERT_EQ(got.size(), expect.size());
+    for (std::size_t q = 0; q < got.size(); ++q)
+        EXPECT_NEAR(got[q], expect[q], 1e-12 * (1 + std::fabs(expect[q]))) << "coordinate " << q;
+}
+
+TEST(SiMIDCSReplay, HighAndAverageMovesOfTheFirstIteration) {
+    mh::test::ShiftedSphere p(4, -10, 10);
+    for (std::uint64_t seed : {1u, 2u, 3u}) replay_first_iteration(p, 20, seed, 19, 0.5);  // ranks 1..19
+}
+
+TEST(SiMIDCSReplay, LowMoveOfTheFirstIteration) {
+    // N = 20: rank 20 is the only Low candidate; pc = 1 makes it take the recovery move.
+    mh::test::ShiftedSphere p(3, -10, 10);
+    for (std::uint64_t seed : {4u, 5u, 6u, 7u}) replay_first_iteration(p, 20, seed, 20, 1.0);
+}
+
 // ---- Section 2: evaluation accounting ----------------------------------------
 
 TEST(SiMIDCSBudget, EvaluationsPerIteration) {
