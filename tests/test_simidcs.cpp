@@ -656,3 +656,21 @@ TEST(SiMIDCSSanity, NonDefaultReadingsRunAndStayBudgetExact) {
 }
 
 }  // namespace
+
+namespace {
+
+// Spec pitfall 16 (DCS pitfall 13): N < 10 must not loop forever in the
+// partner rejection sampling; every population size runs budget-exact.
+TEST(DcsFamily, TinyPopulationsRunBudgetExact) {
+    mh::test::ShiftedSphere p(3, -5, 5);
+    for (const char* name : {"SiMIDCS", "DCS", "AROA"})
+        for (int n : {1, 2, 3, 4, 5, 7, 9}) {
+            auto opt = mh::Registry::instance().create(name);
+            mh::EvalContext ctx(p, 1, {.max_fes = 200, .population = n});
+            mh::run_optimizer(*opt, ctx);
+            EXPECT_EQ(ctx.used(), 200) << name << " N = " << n;
+            EXPECT_TRUE(std::isfinite(ctx.best_value())) << name << " N = " << n;
+        }
+}
+
+}  // namespace
