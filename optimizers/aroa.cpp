@@ -88,7 +88,7 @@ void AROA::minimise(EvalContext& ctx) {
     const auto lb = ctx.lower();
     const auto ub = ctx.upper();
     Rng& rng = ctx.rng();
-    batches_.clear();
+    if (batches_) batches_->clear();
     const long long t_max = aroa::horizon(ctx.max_fes(), n);
 
     std::vector<double> X(N * D), F(N), Xmem(N * D), Fmem(N), Dist(N * N), Xpre(N * D), mask(N * D);
@@ -106,7 +106,8 @@ void AROA::minimise(EvalContext& ctx) {
     // Steps 3 / 6: clip, evaluate rows in order (+inf where the budget ends), strict best update, first index on ties.
     auto evaluate = [&] {
         clip_all();
-        batches_.push_back(static_cast<long long>(ctx.evaluate_batch(X, F)));
+        const auto evaluated = ctx.evaluate_batch(X, F);
+        if (batches_) batches_->push_back(static_cast<long long>(evaluated));
         std::size_t arg = 0;
         for (std::size_t i = 1; i < N; ++i)
             if (F[i] < F[arg]) arg = i;

@@ -33,13 +33,15 @@ public:
     explicit AROA(const Params& p);
     void minimise(EvalContext& ctx) override;
 
-    // Of the last run: evaluations of the initial batch, then of batches A and B of each iteration.
-    const std::vector<long long>& batch_sizes() const { return batches_; }
+    // For tests: while set, each run writes here the evaluations of the initial
+    // batch, then of batches A and B of each iteration. Unset (the default), a
+    // run touches no member, so one instance may run in several threads at once.
+    void record_batch_sizes(std::vector<long long>* out) { batches_ = out; }
 
 private:
     double c_, fr1_, fr2_, p1_, p2_, ef_, tr1_, tr2_, tr3_;
     std::string guide_;
-    std::vector<long long> batches_;
+    std::vector<long long>* batches_ = nullptr;
 };
 
 }  // namespace mh

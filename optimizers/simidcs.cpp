@@ -141,7 +141,7 @@ void SiMIDCS::minimise(EvalContext& ctx) {
     const auto lb = ctx.lower();
     const auto ub = ctx.upper();
     Rng& rng = ctx.rng();
-    evals_.clear();
+    if (evals_) evals_->clear();
 
     const long long t_max = simidcs::horizon(ctx.max_fes(), n, s_.horizon_minus_init);  // section 3
     const int ngs = dcs::high_count(n);  // only the lower end of the r2 pool (section 3)
@@ -168,7 +168,8 @@ void SiMIDCS::minimise(EvalContext& ctx) {
     }
     // A budget below N evaluates the first max_fes points (the rest read +inf)
     // and ends the run: a correct short run.
-    evals_.push_back(static_cast<long long>(ctx.evaluate_batch(X, f)));
+    const auto n_init = ctx.evaluate_batch(X, f);
+    if (evals_) evals_->push_back(static_cast<long long>(n_init));
 
     for (long long t = 1; !ctx.exhausted(); ++t) {
         const long long used_at_start = ctx.used();
@@ -363,7 +364,7 @@ void SiMIDCS::minimise(EvalContext& ctx) {
                     f[i] = fv[i];
                 }
         }
-        evals_.push_back(ctx.used() - used_at_start);
+        if (evals_) evals_->push_back(ctx.used() - used_at_start);
     }
 }
 

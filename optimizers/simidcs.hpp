@@ -36,8 +36,10 @@ public:
     explicit SiMIDCS(const Params& p);
     void minimise(EvalContext& ctx) override;
 
-    // Of the last run: [0] = evaluations of the initialisation, [t] = those of iteration t.
-    const std::vector<long long>& evaluations_per_iteration() const { return evals_; }
+    // For tests: while set, each run writes here [0] = evaluations of the
+    // initialisation, [t] = those of iteration t. Unset (the default), a run
+    // touches no member, so one instance may run in several threads at once.
+    void record_evaluations_per_iteration(std::vector<long long>* out) { evals_ = out; }
 
 private:
     struct Settings {
@@ -64,7 +66,7 @@ private:
         double pc = 0.5;
         double prb = 0.2;
     } s_;
-    std::vector<long long> evals_;
+    std::vector<long long>* evals_ = nullptr;
 };
 
 }  // namespace mh

@@ -95,19 +95,23 @@ TEST(AROA, BatchAccounting) {
     Sphere p(10);
     {
         mh::AROA opt(params());
+        std::vector<long long> sizes;
+        opt.record_batch_sizes(&sizes);
         mh::EvalContext ctx(p, 1, {.max_fes = 10000, .population = 100});
         mh::run_optimizer(opt, ctx);
         std::vector<long long> expect(1 + 2 * 49 + 1, 100);  // batch B of iteration 50 skipped
-        EXPECT_EQ(opt.batch_sizes(), expect);
+        EXPECT_EQ(sizes, expect);
         EXPECT_EQ(ctx.used(), 10000);
     }
     {
         mh::AROA opt(params());
+        std::vector<long long> sizes;
+        opt.record_batch_sizes(&sizes);
         mh::EvalContext ctx(p, 1, {.max_fes = 1001, .population = 37});
         mh::run_optimizer(opt, ctx);
         std::vector<long long> expect(1 + 2 * 13, 37);
         expect.push_back(2);  // iteration 14, batch A cut after 2 rows
-        EXPECT_EQ(opt.batch_sizes(), expect);
+        EXPECT_EQ(sizes, expect);
     }
 }
 

@@ -569,9 +569,11 @@ TEST(SiMIDCSBudget, EvaluationsPerIteration) {
     };
     for (const auto& c : cases) {
         mh::SiMIDCS opt(params(c.o));
+        std::vector<long long> evals;
+        opt.record_evaluations_per_iteration(&evals);
         mh::EvalContext ctx(p, 3, {.max_fes = c.max_fes, .population = c.n});
         mh::run_optimizer(opt, ctx);
-        EXPECT_EQ(opt.evaluations_per_iteration(), c.expect) << c.max_fes << " " << c.n;
+        EXPECT_EQ(evals, c.expect) << c.max_fes << " " << c.n;
         EXPECT_EQ(ctx.used(), c.max_fes);
     }
 }
