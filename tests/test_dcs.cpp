@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "optimizers/dcs_common.hpp"
+#include "optimizers/linnik.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace {
@@ -208,6 +209,93 @@ TEST(DCS, StrictGreedyMattersOnPlateaus) {
         sums[strict] = w.s;
     }
     EXPECT_NE(sums[0], sums[1]);
+}
+
+// The first iteration written out step by step from DCS.md sections 4 and 5.3
+// (reference rules, pc = 1 so rank N is regenerated), against the trials the
+// optimizer evaluates: pins the draw order of all three roles and the repair.
+TEST(DCS, ReplayOfTheFirstIteration) {
+    const int n = 10, d = 3;  // N_H = 6: ranks 1-6 High, 7-9 Average, 10 Low
+    Sphere p(d, -3, 3, 2.5);  // optimum near the upper bound: repairs happen
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+        mh::Rng rng(seed);
+        std::vector<std::vector<double>> X(n, std::vector<double>(d));
+        std::vector<double> f(n);
+        for (auto& x : X)
+            for (double& v : x) v = -3 + rng.uniform() * 6;
+        for (int i = 0; i < n; ++i) f[static_cast<std::size_t>(i)] = p.evaluate(X[static_cast<std::size_t>(i)]);
+        std::vector<int> idx(n);
+        for (int i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i;
+        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return f[static_cast<std::size_t>(a)] < f[static_cast<std::size_t>(b)]; });
+        auto Xs = X;
+        auto fs = f;
+        for (int r = 0; r < n; ++r) {
+            Xs[static_cast<std::size_t>(r)] = X[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])];
+            fs[static_cast<std::size_t>(r)] = f[static_cast<std::size_t>(idx[static_cast<std::size_t>(r)])];
+        }
+        X = Xs;
+        f = fs;
+        int g = 1;  // 1-based
+        const double lambda = 0.618;  // p_1 = (N - N)/max_fes = 0
+        auto pick = [&](int lo, int hi, std::initializer_list<int> ex) {
+            for (;;) {
+                const int r = lo + static_cast<int>(rng.below(static_cast<std::size_t>(hi - lo + 1)));
+                if (std::find(ex.begin(), ex.end(), r) == ex.end()) return r;
+            }
+        };
+        std::vector<double> expect;
+        for (int rank = 1; rank <= n; ++rank) {
+            const auto& xi = X[static_cast<std::size_t>(rank - 1)];
+            const double phi = 0.25 + 0.55 * std::sqrt(double(rank) / n);
+            const double ua = rng.uniform(), ub = rng.uniform();
+            const double eta = (std::round(ua * phi) + (ub <= phi)) / 2;
+            const int jr = static_cast<int>(rng.below(d));
+            std::vector<double> v = xi;
+            if (rank == n && rng.uniform() < 1.0) {
+                const double u = rng.uniform();
+                for (double& c : v) c = -3 + u * 6;
+            } else if (rank <= 6) {
+                const int r1 = pick(1, n, {rank, g});
+                for (int j = 0; j < d; ++j)
+                    if (rng.uniform() <= eta || j == jr)
+                        v[static_cast<std::size_t>(j)] = X[static_cast<std::size_t>(r1 - 1)][static_cast<std::size_t>(j)] + mh::linnik::step(rng);
+            } else {
+                const int r1 = pick(1, n, {rank, g});
+                const int r2 = pick(7, n, {rank, g, r1});
+                const double omega = rng.uniform();
+                for (int j = 0; j < d; ++j)
+                    if (rng.uniform() <= eta || j == jr) {
+                        const auto J = static_cast<std::size_t>(j);
+                        v[J] = X[static_cast<std::size_t>(g - 1)][J] + lambda * (X[static_cast<std::size_t>(r2 - 1)][J] - xi[J]) +
+                               omega * (X[static_cast<std::size_t>(r1 - 1)][J] - xi[J]);
+                    }
+            }
+            for (int j = 0; j < d; ++j) {
+                auto& c = v[static_cast<std::size_t>(j)];
+                if (c < -3) c = (xi[static_cast<std::size_t>(j)] - 3) / 2;
+                else if (c > 3) c = (xi[static_cast<std::size_t>(j)] + 3) / 2;
+            }
+            expect.insert(expect.end(), v.begin(), v.end());
+            const double fv = p.evaluate(v);
+            if (fv <= f[static_cast<std::size_t>(rank - 1)]) {
+                X[static_cast<std::size_t>(rank - 1)] = v;
+                if (fv < f[static_cast<std::size_t>(g - 1)]) g = rank;
+                f[static_cast<std::size_t>(rank - 1)] = fv;
+            }
+        }
+        struct Rec final : mh::EvalObserver {
+            std::vector<double> pts;
+            void on_evaluation(long long index, std::span<const double> x, double) override {
+                if (index > 10) pts.insert(pts.end(), x.begin(), x.end());
+            }
+        } rec;
+        auto opt = mh::Registry::instance().create("DCS", {{"pc", "1"}});
+        mh::EvalContext ctx(p, seed, {.max_fes = 2 * n, .population = n});
+        ctx.add_observer(&rec);
+        mh::run_optimizer(*opt, ctx);
+        ASSERT_EQ(rec.pts.size(), expect.size());
+        for (std::size_t q = 0; q < expect.size(); ++q) EXPECT_NEAR(rec.pts[q], expect[q], 1e-13) << seed << " " << q;
+    }
 }
 
 }  // namespace
