@@ -131,4 +131,108 @@ TEST(AROA, SanitySpheres) {
     }
 }
 
+// Iteration 1 written out from AROA.md sections 4-5 (with this
+// implementation's draw order inside an individual: the b_i coin and rho, the
+// local-search coins, the mask for all components, then the operator's
+// variates), against batches A and B as the optimizer evaluates them.
+TEST(AROA, ReplayOfTheFirstIteration) {
+    const int n = 20, d = 3;
+    const auto N = static_cast<std::size_t>(n), D = static_cast<std::size_t>(d);
+    mh::test::ShiftedSphere p(d, -10, 10);
+    const double lo = -10, hi = 10, range = 20;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        mh::Rng rng(seed);
+        std::vector<double> X(N * D), F(N);
+        for (double& x : X) x = lo + rng.uniform() * range;
+        for (std::size_t i = 0; i < N; ++i) F[i] = p.evaluate(std::span<const double>(X).subspan(i * D, D));
+        std::size_t b = 0;
+        for (std::size_t i = 1; i < N; ++i)
+            if (F[i] < F[b]) b = i;
+        std::vector<double> xb(X.begin() + static_cast<std::ptrdiff_t>(b * D), X.begin() + static_cast<std::ptrdiff_t>(b * D + D));
+        const std::vector<double> Xm = X, Fm = F;
+        const long long t_max = 5;  // max_fes = N + 2N*5
+        const double tp = 1.0 / t_max, m = 0.5 * (std::tanh(9 * tp - 2) + 1);
+        const std::size_t k = static_cast<std::size_t>(std::floor((1 - tp) * n)) + 1;
+        std::vector<double> S(N * N), nv(D), scratch;
+        mh::squared_distance_matrix(Xm, N, D, S);
+        std::vector<double> expect;
+        for (std::size_t i = 0; i < N; ++i) {
+            const double* xi = Xm.data() + i * D;
+            mh::attraction_repulsion(Xm, D, Fm, i, k, std::span<const double>(S).subspan(i * N, N), 0.95 / n, nv, scratch);
+            std::vector<double> v(D);
+            for (std::size_t j = 0; j < D; ++j) v[j] = xi[j] + nv[j];
+            if (rng.uniform() < 0.2) {
+                for (std::size_t j = 0; j < D; ++j) v[j] += m * 0.95 * (rng.uniform() * xb[j] - xi[j]);
+            } else {
+                for (std::size_t j = 0; j < D; ++j) v[j] += m * 0.95 * (xb[j] - xi[j]);
+            }
+            std::vector<double> M(D);
+            if (rng.uniform() < 0.8) {
+                if (rng.uniform() > 0.5 * tp + 0.25) {
+                    for (double& q : M) q = rng.uniform() > 0.9;
+                    for (std::size_t j = 0; j < D; ++j) v[j] += M[j] * rng.normal() * 0.15 * (1 - tp) * range;
+                } else {
+                    for (double& q : M) q = rng.uniform() > 0.85;
+                    const std::size_t w = mh::aroa::reference_guide(Fm, k);
+                    const bool sn = rng.uniform() < 0.5;
+                    std::vector<double> th(D);
+                    for (double& q : th) q = rng.uniform();
+                    for (std::size_t j = 0; j < D; ++j) {
+                        const double ph = rng.uniform();
+                        const double tr = sn ? std::sin(2 * mh::Rng::kPi * th[j]) : std::cos(2 * mh::Rng::kPi * th[j]);
+                        v[j] += 0.6 * M[j] * (1 - tp) * tr * std::fabs(ph * Xm[w * D + j] - xi[j]);
+                    }
+                }
+            } else {
+                for (double& q : M) q = rng.uniform() > 0.9;
+                for (std::size_t j = 0; j < D; ++j) v[j] += M[j] * (2 * rng.uniform() - 1) * range;
+            }
+            for (double& c : v) c = std::clamp(c, lo, hi);
+            std::copy(v.begin(), v.end(), X.begin() + static_cast<std::ptrdiff_t>(i * D));
+        }
+        expect.insert(expect.end(), X.begin(), X.end());
+        // Batch A: best update, then the memory operator.
+        for (std::size_t i = 0; i < N; ++i) F[i] = p.evaluate(std::span<const double>(X).subspan(i * D, D));
+        for (std::size_t i = 0; i < N; ++i)
+            if (Fm[i] < F[i]) {
+                std::copy_n(Xm.begin() + static_cast<std::ptrdiff_t>(i * D), D, X.begin() + static_cast<std::ptrdiff_t>(i * D));
+                F[i] = Fm[i];
+            }
+        // Escape.
+        const double cf = std::pow(1 - tp, 3);
+        if (rng.uniform() < 0.4) {
+            std::vector<double> M(N * D);
+            for (double& q : M) q = rng.uniform() < 0.4;
+            for (std::size_t e = 0; e < N * D; ++e) X[e] += cf * M[e] * (lo + rng.uniform() * range);
+        } else {
+            const double r7 = rng.uniform();
+            const auto p1 = rng.permutation(n), p2 = rng.permutation(n);
+            const auto Xp = X;
+            for (std::size_t i = 0; i < N; ++i)
+                for (std::size_t j = 0; j < D; ++j)
+                    X[i * D + j] += (cf * (1 - r7) + r7) *
+                                    (Xp[static_cast<std::size_t>(p1[i]) * D + j] - Xp[static_cast<std::size_t>(p2[i]) * D + j]);
+        }
+        for (double& c : X) c = std::clamp(c, lo, hi);
+        expect.insert(expect.end(), X.begin(), X.end());
+
+        struct Rec final : mh::EvalObserver {
+            std::vector<double> pts;
+            long long skip = 0, stop = 0;
+            void on_evaluation(long long index, std::span<const double> x, double) override {
+                if (index > skip) pts.insert(pts.end(), x.begin(), x.end());
+                if (index == stop) throw mh::BudgetExhausted{};  // t_max = 5 needs max_fes = 11 N
+            }
+        } rec;
+        rec.skip = n;
+        rec.stop = 3LL * n;
+        mh::AROA opt(params());
+        mh::EvalContext ctx(p, seed, {.max_fes = 11LL * n, .population = n});
+        ctx.add_observer(&rec);
+        mh::run_optimizer(opt, ctx);
+        ASSERT_EQ(rec.pts.size(), expect.size());
+        for (std::size_t q = 0; q < expect.size(); ++q) EXPECT_NEAR(rec.pts[q], expect[q], 1e-12) << seed << " " << q;
+    }
+}
+
 }  // namespace
