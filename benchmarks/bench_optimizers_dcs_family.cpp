@@ -1,5 +1,7 @@
 // Per-iteration overhead of DCS, SiMIDCS and AROA on a trivially cheap
-// problem (f = sum x_d), at the CEC2022 setting N = 100, D = 10 and the UAV
+// problem (f = sum (x_d - 1)^2 on [-100, 100]^D: an interior optimum, so the
+// population never collapses onto one clipped corner, which would make the
+// attraction-repulsion term trivially zero), at the CEC2022 setting N = 100, D = 10 and the UAV
 // setting N = 30, D = 3 (../shared/specs/uav.md section 4). One benchmark
 // iteration is one whole run of max_fes = 100 N evaluations; the counter
 // "per_iter" is the time of one optimizer iteration (N evaluations for DCS and
@@ -14,14 +16,14 @@
 
 namespace {
 
-class Linear final : public mh::Problem {
+class CheapSphere final : public mh::Problem {
 public:
-    explicit Linear(int d)
-        : Problem("linear", std::vector<double>(static_cast<std::size_t>(d), -100.0),
+    explicit CheapSphere(int d)
+        : Problem("cheap-sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
                   std::vector<double>(static_cast<std::size_t>(d), 100.0), std::nullopt) {}
     double evaluate(std::span<const double> x) const override {
         double s = 0;
-        for (double v : x) s += v;
+        for (double v : x) s += (v - 1) * (v - 1);
         return s;
     }
     void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
@@ -34,7 +36,7 @@ void run(benchmark::State& state, const char* name, double evals_per_iteration_f
     const int n = static_cast<int>(state.range(0));
     const int d = static_cast<int>(state.range(1));
     const long long max_fes = 100LL * n;
-    Linear p(d);
+    CheapSphere p(d);
     auto opt = mh::Registry::instance().create(name);
     std::uint64_t seed = 1;
     for (auto _ : state) {
@@ -70,5 +72,29 @@ void BM_SquaredDistanceMatrix(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_SquaredDistanceMatrix)->Args({100, 10})->Args({30, 3});
+
+}  // namespace
+
+namespace {
+
+// The attraction-repulsion term of one individual (all N of them per call of
+// the benchmark loop), for a neighbourhood of k = N (no selection) and k = N/2.
+void BM_AttractionRepulsionPopulation(benchmark::State& state) {
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const auto d = static_cast<std::size_t>(state.range(1));
+    const auto k = static_cast<std::size_t>(state.range(2));
+    std::vector<double> X(n * d), S(n * n), F(n), out(d), scratch(n);
+    mh::Rng rng(1);
+    for (double& x : X) x = rng.uniform(-100, 100);
+    for (double& f : F) f = rng.uniform();
+    mh::squared_distance_matrix(X, n, d, S);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            mh::attraction_repulsion(X, d, F, i, k, std::span<const double>(S).subspan(i * n, n), 0.01, out, scratch);
+            benchmark::DoNotOptimize(out.data());
+        }
+    }
+}
+BENCHMARK(BM_AttractionRepulsionPopulation)->Args({100, 10, 100})->Args({100, 10, 99})->Args({100, 10, 50})->Args({100, 10, 5})->Args({30, 3, 30})->Args({30, 3, 15});
 
 }  // namespace

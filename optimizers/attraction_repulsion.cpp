@@ -44,22 +44,24 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
         for (double v : dist_row) below += v < threshold;
         ties_left = k - below;
     }
-    const double* pi = P.data() + i * d;
+    // Pass 1: the scalar weight of every j (0 outside the neighbourhood), into
+    // scratch (the selection copy is no longer needed). Nearly branch-free.
+    scratch.resize(n);
     const double fi = F[i];
-    // Sum in index order (a defined order, whatever the library's nth_element does).
     for (std::size_t j = 0; j < n; ++j) {
         const double dj = dist_row[j];
-        if (!everyone) {
-            if (dj > threshold) continue;
-            if (dj == threshold) {
-                if (ties_left == 0) continue;
-                --ties_left;
-            }
+        bool in = everyone || dj < threshold;
+        if (!everyone && dj == threshold && ties_left > 0) {  // rare: ties at the threshold
+            in = true;
+            --ties_left;
         }
-        if (j == i) continue;  // contributes the zero vector
-        const double s = F[j] > fi ? 1.0 : (F[j] < fi ? -1.0 : 0.0);
-        if (s == 0.0) continue;
-        const double w = scale * s * (1.0 - dj / dmax);
+        const double s = static_cast<double>(F[j] > fi) - static_cast<double>(F[j] < fi);
+        scratch[j] = in ? scale * s * (1.0 - dj / dmax) : 0.0;
+    }
+    // Pass 2: out = sum_j (p_i - p_j) w_j in index order; j = i adds exactly 0.
+    const double* pi = P.data() + i * d;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double w = scratch[j];
         const double* pj = P.data() + j * d;
         for (std::size_t c = 0; c < d; ++c) out[c] += (pi[c] - pj[c]) * w;
     }
