@@ -6,6 +6,46 @@
 
 namespace mh {
 
+double kth_smallest(std::span<double> a, std::size_t k) {
+    // Quickselect with a branch-free Lomuto partition (always swap, advance on
+    // the comparison): no mispredicted branch per element, which is what makes
+    // std::nth_element slow on short rows. Equal keys are split off by a
+    // second pass, so every round makes progress. Small ranges: insertion sort.
+    std::size_t lo = 0, hi = a.size();
+    while (hi - lo > 16) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        const double x = a[lo], y = a[mid], z = a[hi - 1];
+        const double pivot = std::max(std::min(x, y), std::min(std::max(x, y), z));  // median of three
+        std::size_t store = lo;
+        for (std::size_t i = lo; i < hi; ++i) {
+            const double v = a[i];
+            a[i] = a[store];
+            a[store] = v;
+            store += v < pivot;
+        }
+        if (k < store) {
+            hi = store;
+            continue;
+        }
+        std::size_t equal_end = store;  // [store, equal_end) == pivot
+        for (std::size_t i = store; i < hi; ++i) {
+            const double v = a[i];
+            a[i] = a[equal_end];
+            a[equal_end] = v;
+            equal_end += v <= pivot;
+        }
+        if (k < equal_end) return pivot;
+        lo = equal_end;
+    }
+    for (std::size_t i = lo + 1; i < hi; ++i) {
+        const double v = a[i];
+        std::size_t j = i;
+        for (; j > lo && a[j - 1] > v; --j) a[j] = a[j - 1];
+        a[j] = v;
+    }
+    return a[k];
+}
+
 void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S) {
     for (std::size_t i = 0; i < n; ++i) {
         S[i * n + i] = 0.0;
@@ -38,8 +78,7 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
     std::size_t ties_left = n;
     if (!everyone) {
         scratch.assign(dist_row.begin(), dist_row.end());  // no allocation once sized
-        std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch.end());
-        threshold = scratch[k - 1];
+        threshold = kth_smallest(scratch, k - 1);
         std::size_t below = 0;
         for (double v : dist_row) below += v < threshold;
         ties_left = k - below;

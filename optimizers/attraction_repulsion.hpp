@@ -33,6 +33,10 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
                           std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
                           std::vector<double>& scratch);
 
+// The (k+1)-th smallest value of a (0-based k < a.size()), i.e. what
+// std::nth_element would put at position k; reorders a. NaN-free input.
+double kth_smallest(std::span<double> a, std::size_t k);
+
 // The k nearest rows of a distance row: the first k indices of a stable
 // ascending sort (ties by index), written to out[0..k) in that order.
 // `scratch` is resized to the row length on demand.

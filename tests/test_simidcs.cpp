@@ -313,6 +313,26 @@ TEST(AttractionRepulsion, AgreesWithAStableSortDefinitionOnPopulationsWithTies) 
     }
 }
 
+TEST(AttractionRepulsion, SelectionAgreesWithNthElement) {
+    mh::Rng rng(8);
+    for (std::size_t n : {1u, 2u, 5u, 16u, 17u, 30u, 100u, 257u}) {
+        for (int rep = 0; rep < 30; ++rep) {
+            std::vector<double> a(n);
+            const bool ties = rep % 2 == 0;  // many equal values, or all distinct
+            for (double& v : a) v = ties ? static_cast<double>(rng.below(4)) : rng.uniform();
+            for (std::size_t k = 0; k < n; ++k) {
+                auto b = a, c = a;
+                std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(k), c.end());
+                ASSERT_EQ(mh::kth_smallest(b, k), c[k]) << n << " " << k;
+                std::sort(b.begin(), b.end());
+                auto s = a;
+                std::sort(s.begin(), s.end());
+                ASSERT_EQ(b, s);  // a permutation of the input
+            }
+        }
+    }
+}
+
 // ---- Section 5.4: the Linnik step ------------------------------------------
 
 TEST(Linnik, ValuesSignSymmetryAndScale) {
