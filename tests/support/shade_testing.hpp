@@ -13,24 +13,33 @@
 
 namespace mh::test {
 
-// A shifted sphere that records the size of every batch it is asked to
-// evaluate: the population size of every generation as the optimizer really
-// ran it (single-threaded tests only).
+// The plain sphere f(x) = sum x_j^2 on [lo, hi]^D (optimum 0 at the centre),
+// the function of the specs' sanity checks. With shifted = true it is
+// ShiftedSphere's function instead. It records the size of every batch it is
+// asked to evaluate: the population size of every generation as the optimizer
+// really ran it (single-threaded tests only).
 class BatchRecordingSphere final : public Problem {
 public:
-    explicit BatchRecordingSphere(int dim, double lo = -100, double hi = 100)
-        : Problem("test:batch-recording-sphere", std::vector<double>(static_cast<std::size_t>(dim), lo),
+    explicit BatchRecordingSphere(int dim, bool shifted = true, double lo = -100, double hi = 100)
+        : Problem(shifted ? "test:shifted-sphere" : "test:sphere", std::vector<double>(static_cast<std::size_t>(dim), lo),
                   std::vector<double>(static_cast<std::size_t>(dim), hi), 0.0),
-          inner_(dim, lo, hi) {}
-    double evaluate(std::span<const double> x) const override { return inner_.evaluate(x); }
+          inner_(dim, lo, hi), shifted_(shifted) {}
+    double evaluate(std::span<const double> x) const override {
+        if (shifted_) return inner_.evaluate(x);
+        double s = 0;
+        for (double v : x) s += v * v;
+        return s;
+    }
     void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
         batches.push_back(static_cast<int>(out.size()));
-        inner_.evaluate_batch(xs, out);
+        const auto d = static_cast<std::size_t>(dim());
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
     }
     mutable std::vector<int> batches;
 
 private:
     ShiftedSphere inner_;
+    bool shifted_;
 };
 
 struct ShadeRun {

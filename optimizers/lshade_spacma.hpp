@@ -1,0 +1,132 @@
+// LSHADE_SPACMA (Mohamed, Hadi, Fattouh, Jambi, CEC 2017), following
+// ../shared/specs/algorithms/LSHADE_SPACMA.md: the authors' MATLAB code, with
+// the spec's section-7 alternatives as parameters. The CMA-ES constants and
+// the class-probability (FCP) update are here for the tests.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "optimizers/optimizer.hpp"
+#include "optimizers/shade_common.hpp"
+
+namespace mh {
+
+namespace spacma {
+
+// §3, CMA-ES part. The learning rates are computed once from N_init
+// (mu_eff0) and frozen (B3); mu, the weights and mu_eff follow N_g.
+struct CmaConstants {
+    int mu = 0;
+    std::vector<double> weights;  // w_i, i = 1..mu, normalised (sum 1)
+    double mueff = 0;
+    double cc = 0, cs = 0, c1 = 0, cmu = 0, damps = 0, chin = 0;
+
+    // mu = floor(n/2), w'_i = ln(n/2 + 1/2) - ln(i) (unfloored n/2), w = w'/sum w',
+    // mu_eff = (sum w)^2 / sum w^2.
+    void set_population(int n) {
+        mu = n / 2;
+        weights.resize(static_cast<std::size_t>(mu));
+        double sum = 0;
+        for (int i = 1; i <= mu; ++i) {
+            const double w = std::log(n / 2.0 + 0.5) - std::log(static_cast<double>(i));
+            weights[static_cast<std::size_t>(i - 1)] = w;
+            sum += w;
+        }
+        double sum2 = 0;
+        for (double& w : weights) {
+            w /= sum;
+            sum2 += w * w;
+        }
+        mueff = 1.0 / sum2;  // (sum w)^2 = 1
+    }
+
+    // c_c, c_sigma, c_1, c_mu, d_sigma from the current mu_eff, and chi_N.
+    void set_rates(int dim) {
+        const double d = dim, me = mueff;
+        cc = (4 + me / d) / (d + 4 + 2 * me / d);
+        cs = (me + 2) / (d + me + 5);
+        c1 = 2 / ((d + 1.3) * (d + 1.3) + me);
+        cmu = std::min(1 - c1, 2 * (me - 2 + 1 / me) / ((d + 2) * (d + 2) + me));
+        damps = 1 + 2 * std::max(0.0, std::sqrt((me - 1) / (d + 1)) - 1) + cs;
+        chin = std::sqrt(d) * (1 - 1 / (4 * d) + 1 / (21 * d * d));
+    }
+
+    static CmaConstants initial(int dim, int n_init) {
+        CmaConstants c;
+        c.set_population(n_init);
+        c.set_rates(dim);
+        return c;
+    }
+};
+
+// §6.4 / B1: the class-1 probability memory update from omega1 = sum of the
+// improvements of successful class-1 trials and omega2 of class-2 trials.
+//   reference: M <- clamp(rate * M + (1 - rate) * omega1/(omega1+omega2), lo, hi)
+//              (rate = L_rate = 0.8, the weight of the old value)
+//   paper:     M <- (1 - rate) * M + rate * clamp(omega1/(omega1+omega2), lo, hi)
+//              (rate = c = 0.8, the learning rate of the new information)
+// If omega1 + omega2 is not positive and finite (no usable improvement) the
+// old value is returned unchanged.
+enum class FcpRule { Reference, Paper };
+inline double fcp_update(double old, double omega1, double omega2, FcpRule rule, double rate, double lo, double hi) {
+    const double ratio = omega1 / (omega1 + omega2);
+    if (!(omega1 + omega2 > 0) || !std::isfinite(ratio)) return old;
+    if (rule == FcpRule::Reference) return std::clamp(rate * old + (1 - rate) * ratio, lo, hi);
+    return (1 - rate) * old + rate * std::clamp(ratio, lo, hi);
+}
+
+// The eigen-decomposition of the CMA-ES covariance (§5 step 14.9, §6.5):
+// C = B diag(lambda) B^T, d = sqrt(lambda), sampling matrix B diag(d) and
+// C^{-1/2} = B diag(1/d) B^T. Storage is sized once; starts at C = I.
+struct CmaDecomposition {
+    Eigen::MatrixXd basis, bd, invsqrt, work;
+    Eigen::VectorXd d;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+
+    explicit CmaDecomposition(int dim)
+        : basis(Eigen::MatrixXd::Identity(dim, dim)), bd(basis), invsqrt(basis), work(dim, dim),
+          d(Eigen::VectorXd::Ones(dim)), eig(dim) {}
+
+    // Symmetrises C (upper triangle copied to the lower one) and decomposes it.
+    // Returns false, leaving B, d and C^{-1/2} as they were, if C has a
+    // non-finite entry (6.5 item 1) or an eigenvalue <= 0 (6.5 item 2): the
+    // caller then switches the hybridisation off.
+    bool update(Eigen::MatrixXd& cov) {
+        cov.triangularView<Eigen::StrictlyLower>() = cov.transpose();
+        if (!cov.allFinite()) return false;
+        eig.compute(cov);
+        if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite() || !(eig.eigenvalues()(0) > 0)) return false;
+        basis = eig.eigenvectors();
+        d = eig.eigenvalues().cwiseSqrt();
+        bd.noalias() = basis * d.asDiagonal();
+        work.noalias() = basis * d.cwiseInverse().asDiagonal();
+        invsqrt.noalias() = work * basis.transpose();
+        return true;
+    }
+};
+
+}  // namespace spacma
+
+class LshadeSpacma final : public Optimizer {
+public:
+    static AlgorithmInfo info();
+    explicit LshadeSpacma(const Params& p);
+    void minimise(EvalContext& ctx) override;
+
+    // Tests only: a record per completed generation (allocates).
+    void set_trace(shade::GenerationTrace* trace) { trace_ = trace; }
+
+private:
+    std::string init_population_;
+    int n_min_, h_;
+    double r_arc_, p_, f_lo_, f_width_, fcp_init_, fcp_rate_, fcp_min_, fcp_max_, sigma0_;
+    std::string fcp_rule_, cma_init_, archive_start_rounding_;
+    bool recompute_rates_, sigma_guard_;
+    shade::GenerationTrace* trace_ = nullptr;
+};
+
+}  // namespace mh
