@@ -351,3 +351,38 @@ TEST(LshadeSanity, ShiftedSphere10D) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every section-7 alternative runs, spends the budget exactly, stays in the box
+// and keeps the memory and archive invariants.
+TEST(Lshade, EveryAlternativeReadingRuns) {
+    const std::vector<std::map<std::string, std::string>> variants{
+        {{"archive_stores_parent", "true"}}, {{"archive_shrink", "random"}}, {{"terminal_rule", "sticky"}},
+        {{"archive_rounding", "paper"}},     {{"pbest_min2_at_start", "false"}}};
+    for (const auto& v : variants) {
+        mh::test::ShiftedSphere p(10);
+        GenerationTrace trace;
+        const auto r = mh::test::run_shade<mh::Lshade>("LSHADE", v, p, 5000, 60, 3, &trace);
+        EXPECT_EQ(r.used, 5000) << v.begin()->first;
+        EXPECT_EQ(r.outside, 0);
+        EXPECT_LT(r.best, 1.0) << v.begin()->first;
+        for (const auto& g : trace) {
+            EXPECT_LE(g.archive_size_end, g.archive_capacity_end);
+            for (double c : g.mcr) EXPECT_TRUE((c >= 0 && c <= 1) || c == kTerminal);
+            if (v.begin()->first == "archive_rounding" && g.size_end != g.size) {
+                EXPECT_EQ(g.archive_capacity_end, static_cast<int>(std::lround(2.6 * g.size_end)));
+            }
+        }
+    }
+    // D5: round(0.11 * 13) = 1 without the lower bound 2.
+    mh::test::ShiftedSphere p(3);
+    GenerationTrace t;
+    mh::test::run_shade<mh::Lshade>("LSHADE", {{"pbest_min2_at_start", "false"}}, p, 500, 13, 3, &t);
+    EXPECT_EQ(t.front().p_num, 1);
+    GenerationTrace t2;
+    mh::test::run_shade<mh::Lshade>("LSHADE", {}, p, 500, 13, 3, &t2);
+    EXPECT_EQ(t2.front().p_num, 2);
+}
+
+}  // namespace

@@ -155,3 +155,34 @@ TEST(CnEpSinSanity, ShiftedSphere10D) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CnEpSin, EveryAlternativeReadingRuns) {
+    const std::vector<std::map<std::string, std::string>> variants{
+        {{"config_choice", "roulette"}}, {{"gmax", "100"}}, {{"archive_start_rounding", "floor"}},
+        {{"init_population", "18D"}}};
+    for (const auto& v : variants) {
+        mh::test::ShiftedSphere p(10);
+        GenerationTrace trace;
+        const auto r = mh::test::run_shade<mh::LshadeCnEpSin>("LSHADE_cnEpSin", v, p, 5000, 60, 3, &trace);
+        EXPECT_EQ(r.used, 5000) << v.begin()->first;
+        EXPECT_LT(r.best, 1.0) << v.begin()->first;
+        for (const auto& g : trace) {
+            EXPECT_LE(g.archive_size_end, g.archive_capacity_end);
+            if (g.config == 2 && v.begin()->first == "gmax") {  // amplitude g / 100
+                for (double f : g.f) EXPECT_LE(std::fabs(f - 0.5), 0.5 * g.generation / 100.0 + 1e-12);
+            }
+        }
+    }
+    // A8: r_arc N_init = 2.5 * 61 = 152.5 -> round 153, floor 152.
+    mh::test::ShiftedSphere p(4);
+    GenerationTrace a, b;
+    mh::test::run_shade<mh::LshadeCnEpSin>("LSHADE_cnEpSin", {{"arc_rate", "2.5"}}, p, 200, 61, 3, &a);
+    mh::test::run_shade<mh::LshadeCnEpSin>("LSHADE_cnEpSin", {{"arc_rate", "2.5"}, {"archive_start_rounding", "floor"}},
+                                           p, 200, 61, 3, &b);
+    EXPECT_EQ(a.front().archive_capacity, 153);
+    EXPECT_EQ(b.front().archive_capacity, 152);
+}
+
+}  // namespace

@@ -209,3 +209,34 @@ TEST(SpacmaSanity, Sphere10D) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LshadeSpacma, EveryAlternativeReadingRuns) {
+    const std::vector<std::map<std::string, std::string>> variants{
+        {{"fcp_rule", "paper"}}, {{"cma_init", "box"}}, {{"cma_recompute_rates", "true"}},
+        {{"sigma_guard", "false"}}, {{"archive_start_rounding", "floor"}}};
+    for (const auto& v : variants) {
+        mh::test::BatchRecordingSphere p(10, false);
+        GenerationTrace trace;
+        const auto r = mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", v, p, 5000, 60, 3, &trace);
+        EXPECT_EQ(r.used, 5000) << v.begin()->first;
+        EXPECT_EQ(r.outside, 0);
+        EXPECT_LT(r.best, 1e-3) << v.begin()->first;
+        for (const auto& g : trace) {
+            EXPECT_LE(g.archive_size_end, g.archive_capacity_end);
+            for (double m : g.mextra) EXPECT_TRUE(m >= 0.2 - 1e-15 && m <= 0.8 + 1e-15) << m;
+        }
+    }
+    // cma_init = box: sigma0 = 0.5 * 200 = 100 at the start, so the first
+    // update starts from a much larger step size than the reference's 0.5.
+    mh::test::BatchRecordingSphere p(10, false);
+    GenerationTrace box, ref;
+    mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", {{"cma_init", "box"}}, p, 300, 100, 5, &box);
+    mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", {}, p, 300, 100, 5, &ref);
+    ASSERT_FALSE(box.empty());
+    ASSERT_FALSE(ref.empty());
+    EXPECT_NE(box.front().sigma, ref.front().sigma);
+}
+
+}  // namespace
