@@ -13,30 +13,17 @@
 
 #include "optimizers/attraction_repulsion.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 
 namespace {
 
-class CheapSphere final : public mh::Problem {
-public:
-    explicit CheapSphere(int d)
-        : Problem("cheap-sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                  std::vector<double>(static_cast<std::size_t>(d), 100.0), std::nullopt) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += (v - 1) * (v - 1);
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
+using mh::test::Sphere;
 
 void run(benchmark::State& state, const char* name, double evals_per_iteration_factor) {
     const int n = static_cast<int>(state.range(0));
     const int d = static_cast<int>(state.range(1));
     const long long max_fes = 100LL * n;
-    CheapSphere p(d);
+    Sphere p(d, -100, 100, 1.0);
     auto opt = mh::Registry::instance().create(name);
     std::uint64_t seed = 1;
     for (auto _ : state) {

@@ -12,24 +12,11 @@
 
 #include "optimizers/aha.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 
 namespace {
 
-class Sphere final : public mh::Problem {
-public:
-    explicit Sphere(int d)
-        : Problem("bench:sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                  std::vector<double>(static_cast<std::size_t>(d), 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += v * v;
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
+using mh::test::Sphere;
 
 constexpr long long kIters = 50;
 

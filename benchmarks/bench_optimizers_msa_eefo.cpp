@@ -12,30 +12,16 @@
 
 #include "optimizers/levy.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 
 namespace {
 
-// f(x) = sum x_j on [-100, 100]^D: next to nothing to evaluate.
-class Cheap final : public mh::Problem {
-public:
-    explicit Cheap(int d)
-        : Problem("bench:cheap", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                  std::vector<double>(static_cast<std::size_t>(d), 100.0), std::nullopt) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += v;
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
+using mh::test::Sphere;
 
 void run(benchmark::State& state, const std::string& name) {
     const int n = static_cast<int>(state.range(0));
     const int d = static_cast<int>(state.range(1));
-    const Cheap problem(d);
+    const Sphere problem(d);
     const long long iterations = 100;
     const long long max_fes = n * (iterations + 1);
     auto opt = mh::Registry::instance().create(name);

@@ -13,7 +13,7 @@
 
 #include "optimizers/aha.hpp"
 #include "optimizers/optimizer.hpp"
-#include "tests/support/spec_spheres.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {

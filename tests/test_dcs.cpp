@@ -11,29 +11,11 @@
 #include "optimizers/dcs_common.hpp"
 #include "optimizers/linnik.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 
 namespace {
 
-// f(x) = sum (x_d - c)^2 on [lo, hi]^D.
-class Sphere final : public mh::Problem {
-public:
-    Sphere(int d, double lo, double hi, double centre = 0)
-        : Problem("sphere", std::vector<double>(static_cast<std::size_t>(d), lo),
-                  std::vector<double>(static_cast<std::size_t>(d), hi), 0.0),
-          c_(centre) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += (v - c_) * (v - c_);
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-
-private:
-    double c_;
-};
+using mh::test::Sphere;
 
 double median_best(const mh::Problem& p, long long max_fes, int n, int seeds,
                    const std::map<std::string, std::string>& o = {}) {

@@ -15,48 +15,17 @@
 
 #include "optimizers/eefo.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {
+
+using mh::test::Sphere;
 
 using mh::Rng;
 using namespace mh::eefo;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-class Sphere final : public mh::Problem {
-public:
-    explicit Sphere(int d)
-        : Problem("test:sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                  std::vector<double>(static_cast<std::size_t>(d), 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += v * v;
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
-
-// The shifted sphere of §8.2: o_d = -60 + 130 d / 9, d = 0 .. 9, on [-100, 100]^10.
-class SpecShiftedSphere final : public mh::Problem {
-public:
-    SpecShiftedSphere()
-        : Problem("test:eefo-shifted-sphere", std::vector<double>(10, -100.0), std::vector<double>(10, 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (std::size_t d = 0; d < x.size(); ++d) {
-            const double o = -60.0 + 130.0 * static_cast<double>(d) / 9.0;
-            s += (x[d] - o) * (x[d] - o);
-        }
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * 10, 10));
-    }
-};
 
 void expect_fraction(long long k, long long n, double p, const char* what) {
     const double sd = std::sqrt(p * (1 - p) / static_cast<double>(n));
@@ -656,7 +625,7 @@ TEST(EefoSanity, TheSpecsShiftedSphere) {
     // §8.2 with its own shift: two-draw median about 2e-2, range 1e-3 .. 0.3,
     // < 5 in every run. (Measured over 30 seeds: median 1.2e-2, range
     // 2.8e-4 .. 0.25; single-draw median 8.5e-2, spec 5e-2.)
-    SpecShiftedSphere p;
+    mh::test::SpecSphere p(10, true);
     std::vector<double> v;
     for (std::uint64_t seed = 1; seed <= 9; ++seed) {
         v.push_back(run_eefo(p, 10000, 100, seed).best);

@@ -14,7 +14,7 @@
 
 #include "optimizers/eo.hpp"
 #include "optimizers/optimizer.hpp"
-#include "tests/support/spec_spheres.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {

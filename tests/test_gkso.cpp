@@ -12,7 +12,7 @@
 
 #include "optimizers/gkso.hpp"
 #include "optimizers/optimizer.hpp"
-#include "tests/support/spec_spheres.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {

@@ -15,31 +15,17 @@
 #include "optimizers/levy.hpp"
 #include "optimizers/msa.hpp"
 #include "optimizers/optimizer.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {
+
+using mh::test::Sphere;
 
 using mh::Rng;
 using namespace mh::msa;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Origin-centred sphere on [-100, 100]^D (§8.3 "Origin-centred sphere").
-class Sphere final : public mh::Problem {
-public:
-    explicit Sphere(int d)
-        : Problem("test:sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                  std::vector<double>(static_cast<std::size_t>(d), 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += v * v;
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
 
 // A binomial count check: |k/n - p| within 5 standard deviations.
 void expect_fraction(long long k, long long n, double p, const char* what) {

@@ -13,26 +13,12 @@
 #include "optimizers/halton.hpp"
 #include "optimizers/linnik.hpp"
 #include "optimizers/simidcs.hpp"
+#include "tests/support/spheres.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {
 
-// f(x) = sum x_d^2 on [lo, hi]^D (the spec's plain sphere).
-class Sphere final : public mh::Problem {
-public:
-    Sphere(int d, double lo, double hi)
-        : Problem("sphere", std::vector<double>(static_cast<std::size_t>(d), lo),
-                  std::vector<double>(static_cast<std::size_t>(d), hi), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += v * v;
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
+using mh::test::Sphere;
 
 struct Recorder final : mh::EvalObserver {
     std::vector<double> points;
