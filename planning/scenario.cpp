@@ -9,6 +9,7 @@ namespace mh::uav {
 
 ScenarioParams scenario_params(ScenarioId id) {
     ScenarioParams p;
+    p.id = id;
     switch (id) {
         case ScenarioId::Field:
             p.name = "scenario1";

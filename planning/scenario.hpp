@@ -17,6 +17,7 @@ namespace mh::uav {
 enum class ScenarioId { Field = 1, Urban = 2, Pursuit = 3 };
 
 struct ScenarioParams {
+    ScenarioId id = ScenarioId::Field;
     std::string name;           // "scenario1", "scenario2", "pursuit"
     int grid = 513;             // DGM size, n_x = n_y
     int dilation = 0;           // planning-DGM dilation half-width w_d
