@@ -112,6 +112,7 @@ LocalPathCost::LocalPathCost(std::string name, const Dgm& planning, std::span<co
         for (int j = j_lo_; j <= j_hi_; ++j)
             patch_[static_cast<std::size_t>(i - i_lo_) * static_cast<std::size_t>(patch_ny_) +
                    static_cast<std::size_t>(j - j_lo_)] = planning.at(i, j);
+    patch_max_ = *std::max_element(patch_.begin(), patch_.end());
 
     // Cylinders that a ball can reach (band edge R + r + R_safe), in index order.
     for (const auto& cy : cylinders) {
@@ -227,36 +228,59 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
         }
     }
 
-    // C2 per ball. The cell index clamp(ceil(x), lo, hi) is computed exactly
-    // with a truncation after clamping x into [lo - 1, hi] (no libm call).
+    // The bounding box of every ball centre: rounding is monotone, so each
+    // a + f v (0 <= f <= 1) lies between the lane's end points a and a + 1 v,
+    // which are rows 0 and N - 1.
+    double bx0 = X[0], bx1 = X[0], by0 = Y[0], by1 = Y[0], bz0 = Z[0], bz1 = Z[0];
+    for (int r : {0, N - 1})
+        for (int q = 0; q < kLanes; ++q) {
+            const int m = r * kLanes + q;
+            bx0 = std::min(bx0, X[m]), bx1 = std::max(bx1, X[m]);
+            by0 = std::min(by0, Y[m]), by1 = std::max(by1, Y[m]);
+            bz0 = std::min(bz0, Z[m]), bz1 = std::max(bz1, Z[m]);
+        }
+
+    // C2 per ball. Skipped (all 0) when every ball is more than H_safe above
+    // the highest cell of the patch. The cell index clamp(ceil(x), lo, hi) is
+    // computed exactly by a truncation after clamping x into [lo - 1, hi].
     alignas(64) double hc[kMaxBalls * kLanes];
-    {
+    const bool c2_zero = bz0 - patch_max_ > pr.h_safe;
+    if (!c2_zero) {
+        alignas(64) double hg[kMaxBalls * kLanes];
         const double ilo = i_lo_, ihi = i_hi_, jlo = j_lo_, jhi = j_hi_;
-        const double hs = pr.h_safe, gf = pr.ground_factor;
         const double* patch = patch_.data();
         const int pny = patch_ny_;
+        // Cell indices in double arithmetic (exact: small integers), so the
+        // loop vectorises; then the gather.
+        alignas(64) int idx[kMaxBalls * kLanes];
+        const double dny = pny;
+#pragma omp simd
         for (int m = 0; m < M; ++m) {
-            double xc = X[m] < ilo - 1 ? ilo - 1 : X[m];
-            xc = xc > ihi ? ihi : xc;
-            double yc = Y[m] < jlo - 1 ? jlo - 1 : Y[m];
-            yc = yc > jhi ? jhi : yc;
-            int ci = static_cast<int>(xc);
-            ci += static_cast<double>(ci) < xc;
-            int cj = static_cast<int>(yc);
-            cj += static_cast<double>(cj) < yc;
-            ci = ci < i_lo_ ? i_lo_ : ci;
-            cj = cj < j_lo_ ? j_lo_ : cj;
-            const double h = patch[(ci - i_lo_) * pny + (cj - j_lo_)];
-            const double dh = Z[m] - h;
+            const double xc = std::min(std::max(X[m], ilo - 1), ihi);
+            const double yc = std::min(std::max(Y[m], jlo - 1), jhi);
+            const double tx = static_cast<double>(static_cast<int>(xc));
+            const double ty = static_cast<double>(static_cast<int>(yc));
+            const double cx = std::max(tx + (std::isless(tx, xc) ? 1.0 : 0.0), ilo);
+            const double cy = std::max(ty + (std::isless(ty, yc) ? 1.0 : 0.0), jlo);
+            idx[m] = static_cast<int>((cx - ilo) * dny + (cy - jlo));
+        }
+        for (int m = 0; m < M; ++m) hg[m] = patch[idx[m]];
+        const double hs = pr.h_safe, gf = pr.ground_factor;
+#pragma omp simd
+        for (int m = 0; m < M; ++m) {
+            const double dh = Z[m] - hg[m];
             const double mid = (hs - dh) * punish;
             const double low = gf * (hs + std::abs(dh)) * punish;
-            hc[m] = dh > hs ? 0.0 : (dh > 0 ? mid : low);
+            const double v = dh > 0 ? mid : low;
+            hc[m] = dh > hs ? 0.0 : v;
         }
     }
 
-    // C4 per ball.
+    // C4 per ball; skipped (all 0) when the bounding box is inside the margins.
     alignas(64) double bc[kMaxBalls * kLanes];
-    {
+    const bool c4_zero = bx0 >= box_lo_[0] && bx1 <= box_hi_[0] && by0 >= box_lo_[1] && by1 <= box_hi_[1] &&
+                         bz0 >= box_lo_[2] && bz1 <= box_hi_[2];
+    if (!c4_zero) {
         const double lox = box_lo_[0], loy = box_lo_[1], loz = box_lo_[2];
         const double hix = box_hi_[0], hiy = box_hi_[1], hiz = box_hi_[2];
         const double ubx = box_ub_[0], uby = box_ub_[1], ubz = box_ub_[2];
@@ -264,33 +288,40 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
 #pragma omp simd
         for (int m = 0; m < M; ++m) {
             const double x = X[m], y = Y[m], z = Z[m];
-            const double lx = x < lox ? punish * (lox - x) : 0.0;
-            const double ux = x > hix ? punish * ((x - ubx) + mg) : 0.0;
-            const double ly = y < loy ? punish * (loy - y) : 0.0;
-            const double uy = y > hiy ? punish * ((y - uby) + mg) : 0.0;
-            const double lz = z < loz ? punish * (loz - z) : 0.0;
-            const double uz = z > hiz ? punish * ((z - ubz) + mg) : 0.0;
+            const double lx = (x < lox ? 1.0 : 0.0) * (punish * (lox - x));
+            const double ux = (x > hix ? 1.0 : 0.0) * (punish * ((x - ubx) + mg));
+            const double ly = (y < loy ? 1.0 : 0.0) * (punish * (loy - y));
+            const double uy = (y > hiy ? 1.0 : 0.0) * (punish * ((y - uby) + mg));
+            const double lz = (z < loz ? 1.0 : 0.0) * (punish * (loz - z));
+            const double uz = (z > hiz ? 1.0 : 0.0) * (punish * ((z - ubz) + mg));
             bc[m] = ((lx + ux) + (ly + uy)) + (lz + uz);
         }
     }
 
     // C3 per ball: the band value vectorised; balls inside a cylinder (rare)
-    // get the Pi / (alpha max(D, guard)) value in a scalar second pass.
+    // get the Pi / (alpha max(D, guard)) value in a scalar second pass. A
+    // cylinder whose band cannot reach the bounding box is skipped.
     alignas(64) double dc[kMaxBalls * kLanes];
-    for (int m = 0; m < M; ++m) dc[m] = 0.0;
+    bool c3_zero = true;
     {
         const double pa2 = punish * alpha2_;
         for (const auto& c : cyl_) {
-            bool any_inside = false;
-#pragma omp simd reduction(| : any_inside)
+            const double gx = std::max({bx0 - c.cx, 0.0, c.cx - bx1}), gy = std::max({by0 - c.cy, 0.0, c.cy - by1});
+            if (gx * gx + gy * gy > c.tout2 * (1 + 1e-9) + 1e-9) continue;
+            if (c3_zero) {
+                for (int m = 0; m < M; ++m) dc[m] = 0.0;
+                c3_zero = false;
+            }
+            double mind2 = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : mind2)
             for (int m = 0; m < M; ++m) {
                 const double dx = X[m] - c.cx, dy = Y[m] - c.cy;
                 const double d2 = dx * dx + dy * dy;
-                const bool inside = d2 <= c.tin2;
-                any_inside |= inside;
-                dc[m] += (d2 > c.tout2 || inside) ? 0.0 : pa2 * d2;
+                mind2 = std::min(mind2, d2);
+                const double in_band = (std::isgreater(d2, c.tout2) | std::islessequal(d2, c.tin2)) ? 0.0 : 1.0;
+                dc[m] += in_band * (pa2 * d2);
             }
-            if (any_inside) {
+            if (mind2 <= c.tin2) {
                 for (int m = 0; m < M; ++m) {
                     const double dx = X[m] - c.cx, dy = Y[m] - c.cy;
                     const double d2 = dx * dx + dy * dy;
@@ -325,16 +356,23 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
     }
     const double c5 = static_cast<double>(hits) * punish2_;
 
-    // Lane sums over the balls, n = 1..N in order.
+    // Lane sums over the balls, n = 1..N in order (a skipped term is all +0).
     alignas(64) double s2[kLanes] = {}, s3[kLanes] = {}, s4[kLanes] = {};
-    for (int n = 0; n < N; ++n) {
+    if (!c2_zero)
+        for (int n = 0; n < N; ++n) {
 #pragma omp simd
-        for (int q = 0; q < kLanes; ++q) {
-            s2[q] += hc[n * kLanes + q];
-            s3[q] += dc[n * kLanes + q];
-            s4[q] += bc[n * kLanes + q];
+            for (int q = 0; q < kLanes; ++q) s2[q] += hc[n * kLanes + q];
         }
-    }
+    if (!c3_zero)
+        for (int n = 0; n < N; ++n) {
+#pragma omp simd
+            for (int q = 0; q < kLanes; ++q) s3[q] += dc[n * kLanes + q];
+        }
+    if (!c4_zero)
+        for (int n = 0; n < N; ++n) {
+#pragma omp simd
+            for (int q = 0; q < kLanes; ++q) s4[q] += bc[n * kLanes + q];
+        }
     double c6 = 0;
     for (int q = 1; q <= Q; ++q) c6 += pr.paw[static_cast<std::size_t>(q - 1)] * ((s2[q] + s3[q]) + s4[q]);
 

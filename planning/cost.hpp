@@ -146,6 +146,7 @@ private:
     std::array<double, kLanes> probe_scale_{};   // Pal q / Q
     // The DGM patch: cells [i_lo, i_hi] x [j_lo, j_hi] (1-based), x-major.
     std::vector<double> patch_;
+    double patch_max_ = 0;
     int i_lo_ = 1, i_hi_ = 1, j_lo_ = 1, j_hi_ = 1, patch_ny_ = 1;
     std::vector<NearCylinder> cyl_;
     std::vector<NearSegment> seg_;
