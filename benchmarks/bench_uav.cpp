@@ -6,8 +6,9 @@
 //   BM_UavLocalPlan/<optimizer>/<snapshot>   context + one optimizer run, N = 30, 900 evaluations
 //
 // Scenario 1: uav:s1-m2-t32 (13 cylinders and 15 interference segments given,
-// cylinder 8 and I.11 near, pre-avoidance on). Scenario 2: uav:s2-m3-t44 (the
-// dilated 1000 x 1000 DGM, 15 segments). Local plans run for RandomSearch and
+// cylinder 8 and I.11 near, pre-avoidance on; the ground is far below, so C2
+// is skipped) and uav:s1-m1-t14 (the same with 82 m hills: C2 computed).
+// Scenario 2: uav:s2-m3-t44 (the dilated 1000 x 1000 DGM, 15 segments). Local plans run for RandomSearch and
 // SiMIDCS (skipped while not registered) and for every name listed in the
 // environment variable MHBENCH_UAV_OPTIMIZERS (comma-separated).
 #include <benchmark/benchmark.h>
@@ -26,7 +27,7 @@ namespace {
 
 using namespace mh::uav;
 
-const char* const kSnapshots[] = {"s1-m2-t32", "s2-m3-t44"};
+const char* const kSnapshots[] = {"s1-m2-t32", "s1-m1-t14", "s2-m3-t44"};
 
 std::vector<double> decisions(std::size_t n, std::uint64_t seed) {
     mh::Rng rng(seed);
