@@ -57,6 +57,15 @@ TEST(UavDgm, MaxPerCellFromFinerData) {
     EXPECT_EQ(d.at(2, 2), 5);  // clamped to the border cell
 }
 
+TEST(UavDgm, ChecksumIsFnv1aOverLittleEndianFloat64) {
+    Dgm d(2, 3);
+    const double v[6] = {1.0, 2.0, 3.0, 4.5, -0.0, 100.25};
+    std::copy(v, v + 6, d.values().begin());
+    EXPECT_EQ(dgm_checksum(d), 0xCC645E025F9FC0A3ULL);  // independent Python value
+    d.at(2, 3) = 100.5;
+    EXPECT_NE(dgm_checksum(d), 0xCC645E025F9FC0A3ULL);
+}
+
 TEST(UavDilation, SingleCellAndClippedCorner) {
     Dgm d(100, 100);
     d.at(50, 50) = 30;
@@ -138,6 +147,19 @@ TEST(UavFieldTerrain, FullPipelineSeed2Conformance) {
     expect_rel(h.at(150, 200), 100.17652940284717);
     expect_rel(h.at(257, 257), 25.636603513571455);
     expect_rel(h.at(400, 300), 29.12973672453241);
+    // The seed note of 1.5: every mission end point on low ground ("at most
+    // 32.5 m", a value given to 0.1 m; the highest is 32.5005),
+    // and every straight line crossing hills above 80 m.
+    for (const auto& m : missions(ScenarioId::Field)) {
+        EXPECT_LT(h.height(m.start.x, m.start.y), 32.55) << m.index;
+        EXPECT_LT(h.height(m.end.x, m.end.y), 32.55) << m.index;
+        double top = 0;
+        for (int k = 0; k <= 1000; ++k) {
+            const Vec3 p = m.start + (k / 1000.0) * (m.end - m.start);
+            top = std::max(top, h.height(p.x, p.y));
+        }
+        EXPECT_GT(top, 80) << m.index;
+    }
 }
 
 TEST(UavFieldTerrain, InvariantsSmallGrid) {
