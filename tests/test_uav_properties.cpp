@@ -37,7 +37,11 @@ World random_world(mh::Rng& rng, Profile profile) {
             for (int j = j0; j <= std::min(w.dgm.ny(), j0 + wj); ++j) w.dgm.at(i, j) = std::max(w.dgm.at(i, j), h);
     }
     w.box = {{1, 1, 0}, {static_cast<double>(w.dgm.nx()), static_cast<double>(w.dgm.ny()), 120}};
-    Vec3 p{rng.uniform(-5, w.dgm.nx() + 5), rng.uniform(-5, w.dgm.ny() + 5), rng.uniform(-10, 130)};
+    if (rng.uniform() < 0.1)  // some terrain below 0
+        for (auto& v : w.dgm.values()) v -= 30;
+    // Mostly over the grid or near its edge, sometimes far outside it.
+    const double out = rng.uniform() < 0.1 ? 200 : 5;
+    Vec3 p{rng.uniform(-out, w.dgm.nx() + out), rng.uniform(-out, w.dgm.ny() + out), rng.uniform(-40, 130)};
     w.ctx.position = p;
     w.ctx.start = {rng.uniform(0, 100), rng.uniform(0, 100), rng.uniform(0, 100)};
     w.ctx.target = {rng.uniform(0, 300), rng.uniform(0, 300), rng.uniform(0, 100)};
