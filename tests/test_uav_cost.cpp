@@ -63,6 +63,11 @@ TEST(UavCostC2, FlatGroundCases) {
     expect_rel(Scene({5.5, 5.5, 15}).terms({10, 0, 0}).c2, 525000);
     expect_rel(Scene({5.5, 5.5, 0}).terms({10, 0, 0}).c2, 2.1e8);
     expect_rel(Scene({5.5, 5.5, 25}).terms({0, 0, -10}).c2, 137500);
+    // |Delta| = 10: the released_code corridor is the same one.
+    EXPECT_EQ(Scene({5.5, 5.5, 15}).terms({10, 0, 0}, Profile::ReleasedCode).c2,
+              Scene({5.5, 5.5, 15}).terms({10, 0, 0}).c2);
+    EXPECT_EQ(Scene({5.5, 5.5, 25}).terms({0, 0, -10}, Profile::ReleasedCode).c2,
+              Scene({5.5, 5.5, 25}).terms({0, 0, -10}).c2);
 }
 
 TEST(UavCostC2, StepTerrainChecksTheCeilLookup) {
@@ -88,6 +93,7 @@ TEST(UavCostC3, CorridorInTheBand) {
     Scene s({14, -5, 50});
     s.cylinders = {{0, 0, 10}};
     expect_rel(s.terms({0, 10, 0}).c3, 21542500);
+    EXPECT_EQ(s.terms({0, 10, 0}, Profile::ReleasedCode).c3, s.terms({0, 10, 0}).c3);
 }
 
 TEST(UavCostC4, BoundsWithMargin) {
