@@ -7,6 +7,16 @@
 
 #include <fmt/format.h>
 
+// `#pragma omp simd` needs -fopenmp-simd, which the bit-portable build
+// (MHBENCH_PORTABLE) leaves out; there the loops rely on -O3 alone.
+#if defined(MHBENCH_PORTABLE)
+#define MH_SIMD
+#define MH_SIMD_MIN_MIND2
+#else
+#define MH_SIMD _Pragma("omp simd")
+#define MH_SIMD_MIN_MIND2 _Pragma("omp simd reduction(min : mind2)")
+#endif
+
 namespace mh::uav {
 
 Profile parse_profile(std::string_view s) {
@@ -220,7 +230,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
     alignas(64) double X[kMaxBalls * kLanes], Y[kMaxBalls * kLanes], Z[kMaxBalls * kLanes];
     for (int n = 0; n < N; ++n) {
         const double f = frac_[static_cast<std::size_t>(n)];
-#pragma omp simd
+MH_SIMD
         for (int q = 0; q < kLanes; ++q) {
             X[n * kLanes + q] = ax[q] + f * vx[q];
             Y[n * kLanes + q] = ay[q] + f * vy[q];
@@ -254,7 +264,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
         // loop vectorises; then the gather.
         alignas(64) int idx[kMaxBalls * kLanes];
         const double dny = pny;
-#pragma omp simd
+MH_SIMD
         for (int m = 0; m < M; ++m) {
             const double xc = std::min(std::max(X[m], ilo - 1), ihi);
             const double yc = std::min(std::max(Y[m], jlo - 1), jhi);
@@ -266,7 +276,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
         }
         for (int m = 0; m < M; ++m) hg[m] = patch[idx[m]];
         const double hs = pr.h_safe, gf = pr.ground_factor;
-#pragma omp simd
+MH_SIMD
         for (int m = 0; m < M; ++m) {
             const double dh = Z[m] - hg[m];
             const double mid = (hs - dh) * punish;
@@ -285,7 +295,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
         const double hix = box_hi_[0], hiy = box_hi_[1], hiz = box_hi_[2];
         const double ubx = box_ub_[0], uby = box_ub_[1], ubz = box_ub_[2];
         const double mg = c4_margin_;
-#pragma omp simd
+MH_SIMD
         for (int m = 0; m < M; ++m) {
             const double x = X[m], y = Y[m], z = Z[m];
             const double lx = (x < lox ? 1.0 : 0.0) * (punish * (lox - x));
@@ -313,7 +323,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
                 c3_zero = false;
             }
             double mind2 = std::numeric_limits<double>::infinity();
-#pragma omp simd reduction(min : mind2)
+MH_SIMD_MIN_MIND2
             for (int m = 0; m < M; ++m) {
                 const double dx = X[m] - c.cx, dy = Y[m] - c.cy;
                 const double d2 = dx * dx + dy * dy;
@@ -360,17 +370,17 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
     alignas(64) double s2[kLanes] = {}, s3[kLanes] = {}, s4[kLanes] = {};
     if (!c2_zero)
         for (int n = 0; n < N; ++n) {
-#pragma omp simd
+MH_SIMD
             for (int q = 0; q < kLanes; ++q) s2[q] += hc[n * kLanes + q];
         }
     if (!c3_zero)
         for (int n = 0; n < N; ++n) {
-#pragma omp simd
+MH_SIMD
             for (int q = 0; q < kLanes; ++q) s3[q] += dc[n * kLanes + q];
         }
     if (!c4_zero)
         for (int n = 0; n < N; ++n) {
-#pragma omp simd
+MH_SIMD
             for (int q = 0; q < kLanes; ++q) s4[q] += bc[n * kLanes + q];
         }
     double c6 = 0;
