@@ -190,7 +190,43 @@ CostTerms LocalPathCost::terms_for_displacement(Vec3 d) const {
     return t;
 }
 
+#if defined(__x86_64__) && !defined(MHBENCH_PORTABLE)
+#define MH_UAV_AVX2 1
+#endif
+
 double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
+#if MH_UAV_AVX2
+    // The same code compiled for AVX2 where the CPU has it: 4-wide instead of
+    // 2-wide vectors. No FMA is enabled, every operation is IEEE-exact per
+    // lane and no sum is reassociated, so the values are bit-identical.
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) return kernel_avx2(d, terms);
+#endif
+    return kernel_body(d, terms);
+}
+
+std::string_view LocalPathCost::kernel_isa() noexcept {
+#if MH_UAV_AVX2
+    if (__builtin_cpu_supports("avx2")) return "avx2";
+#endif
+    return "generic";
+}
+
+double LocalPathCost::evaluate_generic(std::span<const double> x) const {
+    if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+        return std::numeric_limits<double>::infinity();
+    return kernel_body(displacement_of(x), nullptr);
+}
+
+#if MH_UAV_AVX2
+__attribute__((target("avx2"))) double LocalPathCost::kernel_avx2(Vec3 d, CostTerms* terms) const noexcept {
+    return kernel_body(d, terms);
+}
+#else
+double LocalPathCost::kernel_avx2(Vec3 d, CostTerms* terms) const noexcept { return kernel_body(d, terms); }
+#endif
+
+inline __attribute__((always_inline)) double LocalPathCost::kernel_body(Vec3 d, CostTerms* terms) const noexcept {
     const CostParams& pr = params_;
     const int N = pr.balls;
     const int Q = pr.probes;

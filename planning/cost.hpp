@@ -21,7 +21,9 @@
 // term with vectorisable branch-free loops (squared distances decide; a square
 // root only for C3 balls inside a cylinder, which take a scalar second pass)
 // and sums each lane's balls in order n = 1..N. evaluate_batch() runs the same
-// kernel per point, so it is bit-identical to evaluate().
+// kernel per point, so it is bit-identical to evaluate(). On x86-64 CPUs with
+// AVX2 the same kernel compiled for AVX2 runs (4-wide vectors, no FMA, no
+// reassociation: the same bits; see kernel_isa()).
 //
 // Numerical rules (section 3.8): l, theta clamped, phi wrapped; D in C3 guarded
 // by max(D, 1e-6); D_ref >= 1. Summation order, which fixes the bits: per ball
@@ -113,6 +115,13 @@ public:
     // The displacement of a decision after the clamping of section 3.8.
     Vec3 displacement_of(std::span<const double> x) const noexcept;
 
+    // The kernel evaluate() runs: "avx2" on x86-64 CPUs with AVX2 (not in the
+    // MHBENCH_PORTABLE build), else "generic". Both give the same bits.
+    static std::string_view kernel_isa() noexcept;
+    // f(x) by the generic (baseline x86-64) kernel whatever the CPU, for the
+    // test that both kernels agree bit for bit.
+    double evaluate_generic(std::span<const double> x) const;
+
     const CostParams& params() const noexcept { return params_; }
     Vec3 position() const noexcept { return p_; }
     std::size_t nearby_cylinders() const noexcept { return cyl_.size(); }
@@ -130,6 +139,8 @@ private:
         double vv, thr2;
     };
     double kernel(Vec3 d, CostTerms* terms) const noexcept;
+    double kernel_avx2(Vec3 d, CostTerms* terms) const noexcept;
+    double kernel_body(Vec3 d, CostTerms* terms) const noexcept;
 
     CostParams params_;
     Vec3 p_, e_;

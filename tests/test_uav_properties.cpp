@@ -4,7 +4,11 @@
 // section 3 (corridor(), Dgm::height(), Definition 1, square roots everywhere).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "optimizers/optimizer.hpp"
@@ -139,6 +143,23 @@ TEST(UavCostProperties, KernelMatchesTheReferenceOnRandomWorlds) {
     }
     // The random worlds exercise every term.
     for (int j = 0; j < 6; ++j) EXPECT_GT(nonzero[j], 100) << "C" << j + 1;
+}
+
+TEST(UavCostProperties, AvxAndGenericKernelsGiveTheSameBits) {
+    mh::Rng rng(31);
+    int compared = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const World w = random_world(rng, kProfiles[trial % 3]);
+        const LocalPathCost f("t", w.dgm, w.cyl, w.box, w.ctx, w.params);
+        for (int k = 0; k < 5; ++k) {
+            const double x[3] = {rng.uniform(0, 12), rng.uniform(-0.5, 3.7), rng.uniform(-7, 7)};
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(f.evaluate(x)), std::bit_cast<std::uint64_t>(f.evaluate_generic(x)))
+                << "trial " << trial << " (kernel " << LocalPathCost::kernel_isa() << ")";
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 2000);
+    std::printf("evaluate() kernel: %s\n", std::string(LocalPathCost::kernel_isa()).c_str());
 }
 
 TEST(UavCostProperties, SignsLowerBoundAndStepLength) {
