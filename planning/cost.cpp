@@ -192,6 +192,12 @@ CostTerms LocalPathCost::terms_for_displacement(Vec3 d) const {
 
 #if defined(__x86_64__) && !defined(MHBENCH_PORTABLE)
 #define MH_UAV_AVX2 1
+namespace {
+bool cpu_has_avx2() noexcept {
+    __builtin_cpu_init();  // safe even if first called from a static initialiser
+    return __builtin_cpu_supports("avx2");
+}
+}  // namespace
 #endif
 
 double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
@@ -199,7 +205,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
     // The same code compiled for AVX2 where the CPU has it: 4-wide instead of
     // 2-wide vectors. No FMA is enabled, every operation is IEEE-exact per
     // lane and no sum is reassociated, so the values are bit-identical.
-    static const bool avx2 = __builtin_cpu_supports("avx2");
+    static const bool avx2 = cpu_has_avx2();
     if (avx2) return kernel_avx2(d, terms);
 #endif
     return kernel_body(d, terms);
@@ -207,7 +213,7 @@ double LocalPathCost::kernel(Vec3 d, CostTerms* terms) const noexcept {
 
 std::string_view LocalPathCost::kernel_isa() noexcept {
 #if MH_UAV_AVX2
-    if (__builtin_cpu_supports("avx2")) return "avx2";
+    if (cpu_has_avx2()) return "avx2";
 #endif
     return "generic";
 }
