@@ -1,0 +1,574 @@
+// UAV studies: parsing, the run log, the parallel execution with resume.
+// The outputs are written by uav_report.cpp.
+#include "experiments/uav_experiment.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include "experiments/uav_report.hpp"
+#include "optimizers/optimizer.hpp"
+#include "optimizers/rng.hpp"
+
+namespace mh::uav {
+
+using nlohmann::json;
+
+bool is_uav_study(const json& j) {
+    return j.is_object() && j.contains("kind") && j["kind"].is_string() &&
+           j["kind"].get<std::string>().rfind("uav-", 0) == 0;
+}
+
+namespace {
+
+[[noreturn]] void bad(const std::string& source, const std::string& field, const std::string& what) {
+    throw std::invalid_argument(fmt::format("{}: field '{}': {}", source, field, what));
+}
+
+int get_int(const json& j, const std::string& source, const char* field, long long lo, long long hi, long long def) {
+    if (!j.contains(field)) return static_cast<int>(def);
+    const json& v = j[field];
+    if (!v.is_number_integer()) bad(source, field, "must be an integer");
+    const long long x = v.get<long long>();
+    if (x < lo || x > hi) bad(source, field, fmt::format("{} is outside [{}, {}]", x, lo, hi));
+    return static_cast<int>(x);
+}
+
+bool get_bool(const json& j, const std::string& source, const char* field, bool def) {
+    if (!j.contains(field)) return def;
+    if (!j[field].is_boolean()) bad(source, field, "must be true or false");
+    return j[field].get<bool>();
+}
+
+std::string get_string(const json& j, const std::string& source, const char* field, const std::string& def) {
+    if (!j.contains(field)) return def;
+    if (!j[field].is_string()) bad(source, field, "must be a string");
+    return j[field].get<std::string>();
+}
+
+}  // namespace
+
+UavStudy uav_study_from_json(const json& j, const std::string& source) {
+    if (!j.is_object()) throw std::invalid_argument(source + ": a UAV study must be a JSON object");
+    UavStudy s;
+    s.source = source;
+    s.kind = get_string(j, source, "kind", "");
+    if (s.kind != "uav-scenario" && s.kind != "uav-pursuit")
+        bad(source, "kind", fmt::format("'{}' is not one of uav-scenario, uav-pursuit", s.kind));
+    static const std::set<std::string> common = {"kind", "name", "algorithms", "profile", "population", "evaluations",
+                                                 "run_index", "trajectories", "dump_terrain", "fail_out_of_bounds",
+                                                 "paper_tables", "description"};
+    static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions"};
+    for (const auto& [k, v] : j.items()) {
+        if (common.count(k)) continue;
+        if (s.kind == "uav-scenario" && scenario_only.count(k)) continue;
+        bad(source, k, fmt::format("unknown field for a {} study", s.kind));
+    }
+    s.name = get_string(j, source, "name", s.kind);
+    if (s.kind == "uav-scenario") {
+        const std::string sc = get_string(j, source, "scenario", "");
+        if (sc == "scenario1") s.scenario = ScenarioId::Field;
+        else if (sc == "scenario2") s.scenario = ScenarioId::Urban;
+        else bad(source, "scenario", fmt::format("'{}' is not one of scenario1, scenario2", sc));
+        s.uavs_per_mission = get_int(j, source, "uavs_per_mission", 1, 30, 30);
+        if (j.contains("missions")) {
+            if (!j["missions"].is_array() || j["missions"].empty()) bad(source, "missions", "must be a non-empty array of 1..4");
+            s.missions.clear();
+            for (const auto& m : j["missions"]) {
+                if (!m.is_number_integer() || m.get<int>() < 1 || m.get<int>() > 4)
+                    bad(source, "missions", "entries must be integers 1..4");
+                s.missions.push_back(m.get<int>());
+            }
+            std::sort(s.missions.begin(), s.missions.end());
+            s.missions.erase(std::unique(s.missions.begin(), s.missions.end()), s.missions.end());
+        }
+    } else {
+        s.scenario = ScenarioId::Pursuit;
+        s.uavs_per_mission = 0;
+        s.missions.clear();
+    }
+    if (!j.contains("algorithms") || !j["algorithms"].is_array() || j["algorithms"].empty())
+        bad(source, "algorithms", "must be a non-empty array of names or {name, label, params}");
+    std::set<std::string> labels;
+    for (const auto& a : j["algorithms"]) {
+        UavAlgorithm alg;
+        if (a.is_string()) {
+            alg.name = alg.label = a.get<std::string>();
+        } else if (a.is_object()) {
+            for (const auto& [k, v] : a.items())
+                if (k != "name" && k != "label" && k != "params") bad(source, "algorithms." + k, "unknown field");
+            alg.name = get_string(a, source, "name", "");
+            alg.label = get_string(a, source, "label", alg.name);
+            if (a.contains("params")) {
+                if (!a["params"].is_object()) bad(source, "algorithms.params", "must be an object");
+                for (const auto& [k, v] : a["params"].items())
+                    alg.params[k] = v.is_string() ? v.get<std::string>() : v.dump();
+            }
+        } else {
+            bad(source, "algorithms", "entries must be names or objects");
+        }
+        const AlgorithmInfo* info = Registry::instance().find(alg.name);
+        if (!info) {
+            std::string names;
+            for (const auto& n : Registry::instance().names()) names += (names.empty() ? "" : ", ") + n;
+            bad(source, "algorithms", fmt::format("'{}' is not a registered optimizer (registered: {})", alg.name, names));
+        }
+        try {
+            Params p(alg.name, info->params, alg.params);
+        } catch (const std::exception& e) {
+            bad(source, "algorithms", e.what());
+        }
+        if (!labels.insert(alg.label).second) bad(source, "algorithms", fmt::format("label '{}' twice", alg.label));
+        s.algorithms.push_back(alg);
+    }
+    try {
+        s.profile = parse_profile(get_string(j, source, "profile", "paper"));
+    } catch (const std::exception& e) {
+        bad(source, "profile", e.what());
+    }
+    s.population = get_int(j, source, "population", 1, 100000, 30);
+    s.evaluations = get_int(j, source, "evaluations", 1, 100000000, 900);
+    s.run_index = get_int(j, source, "run_index", 0, 1000000, 0);
+    if (j.contains("trajectories")) {
+        const json& t = j["trajectories"];
+        s.trajectories.clear();
+        if (t.is_string()) {
+            const auto v = t.get<std::string>();
+            if (v == "all") s.trajectories = {"*"};
+            else if (v != "none") bad(source, "trajectories", "must be \"all\", \"none\" or an array of algorithm labels");
+        } else if (t.is_array()) {
+            for (const auto& e : t) {
+                if (!e.is_string() || !labels.count(e.get<std::string>()))
+                    bad(source, "trajectories", "entries must be labels of the study's algorithms");
+                s.trajectories.push_back(e.get<std::string>());
+            }
+        } else {
+            bad(source, "trajectories", "must be \"all\", \"none\" or an array of algorithm labels");
+        }
+    }
+    s.dump_terrain = get_bool(j, source, "dump_terrain", false);
+    s.fail_out_of_bounds = get_bool(j, source, "fail_out_of_bounds", false);
+    s.paper_tables = get_string(j, source, "paper_tables", "");
+
+    // The normalised document: what the run depends on (resume identity).
+    json d;
+    d["kind"] = s.kind;
+    d["name"] = s.name;
+    d["scenario"] = scenario_params(s.scenario).name;
+    d["algorithms"] = json::array();
+    for (const auto& a : s.algorithms) d["algorithms"].push_back({{"label", a.label}, {"name", a.name}, {"params", a.params}});
+    d["uavs_per_mission"] = s.uavs_per_mission;
+    d["missions"] = s.missions;
+    d["profile"] = std::string(to_string(s.profile));
+    d["population"] = s.population;
+    d["evaluations"] = s.evaluations;
+    d["run_index"] = s.run_index;
+    d["fail_out_of_bounds"] = s.fail_out_of_bounds;
+    s.document = d;
+    return s;
+}
+
+UavStudy load_uav_study(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study file", file.string()));
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+    }
+    return uav_study_from_json(j, file.string());
+}
+
+std::uint64_t uav_base_seed(const std::string& algorithm, const std::string& scenario, int run_index) {
+    return fnv1a64(fmt::format("{}/{}/{}", algorithm, scenario, run_index));
+}
+
+std::vector<int> test_uav_ids(const UavStudy& s) {
+    std::vector<int> ids;
+    for (int m : s.missions)
+        for (int j = 0; j < s.uavs_per_mission; ++j) ids.push_back(m + 4 * j);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+}
+
+PathMetrics path_metrics(const std::vector<std::vector<Vec3>>& paths) {
+    PathMetrics m;
+    if (paths.empty()) return m;
+    std::size_t kmax = 0;
+    for (const auto& p : paths) {
+        if (p.empty()) throw std::invalid_argument("path_metrics: a path without its start point");
+        kmax = std::max(kmax, p.size() - 1);
+        m.pn += static_cast<long long>(p.size() - 1);
+        for (std::size_t k = 1; k < p.size(); ++k) m.length += norm(p[k] - p[k - 1]);
+    }
+    const double n = static_cast<double>(paths.size());
+    for (std::size_t k = 0; k <= kmax; ++k) {
+        Vec3 s{};
+        for (const auto& p : paths) s = s + p[std::min(k, p.size() - 1)];
+        m.mean_path.push_back((1.0 / n) * s);
+    }
+    for (const auto& p : paths)
+        for (std::size_t k = 1; k < p.size(); ++k) m.deviation += norm(p[k] - m.mean_path[k]);
+    return m;
+}
+
+LowerBound straight_line_bound(Vec3 start, Vec3 end, double target_radius, double l_max) {
+    const double d = norm(end - start);
+    LowerBound b;
+    b.n_min = static_cast<long long>(std::floor((d - target_radius) / l_max)) + 1;
+    b.l_min = d - target_radius;
+    b.n_r0 = static_cast<long long>(std::ceil(d / l_max));
+    b.l_r0 = d;
+    return b;
+}
+
+// --- run log ---
+
+namespace {
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double num_of(const json& v) { return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>(); }
+
+}  // namespace
+
+json flight_to_json(const FlightRecord& r) {
+    const FlightResult& f = r.flight;
+    json j;
+    j["key"] = fmt::format("{}/{}", r.algorithm, f.id);
+    j["algorithm"] = r.algorithm;
+    j["uav"] = f.id;
+    j["label"] = f.label;
+    j["mission"] = f.mission;
+    j["seed"] = r.seed;
+    j["status"] = std::string(to_string(f.status));
+    j["steps"] = f.steps;
+    j["offender"] = f.offender;
+    j["length"] = f.length;
+    j["final_distance"] = f.final_distance;
+    j["min_terrain_clearance"] = num(f.min_terrain_clearance);
+    j["min_obstacle_clearance"] = num(f.min_obstacle_clearance);
+    j["min_uav_clearance"] = num(f.min_uav_clearance);
+    j["out_of_bounds_steps"] = f.out_of_bounds_steps;
+    j["penalised_steps"] = f.penalised_steps;
+    j["wall_seconds"] = r.wall_seconds;
+    json w = json::array();
+    for (const auto& p : f.waypoints) w.push_back({p.x, p.y, p.z});
+    j["waypoints"] = std::move(w);
+    json l = json::array();
+    for (const auto& s : f.log)
+        l.push_back({s.decision.l, s.decision.theta, s.decision.phi, s.terms.c1, s.terms.c2, s.terms.c3, s.terms.c4,
+                     s.terms.c5, s.terms.c6, s.terms.total, s.fes, s.visible_obstacles});
+    j["plans"] = std::move(l);
+    return j;
+}
+
+FlightRecord flight_from_json(const json& j) {
+    try {
+        FlightRecord r;
+        r.algorithm = j.at("algorithm").get<std::string>();
+        r.seed = j.at("seed").get<std::uint64_t>();
+        r.wall_seconds = j.at("wall_seconds").get<double>();
+        FlightResult& f = r.flight;
+        f.id = j.at("uav").get<int>();
+        f.label = j.at("label").get<std::string>();
+        f.mission = j.at("mission").get<int>();
+        f.status = parse_status(j.at("status").get<std::string>());
+        f.steps = j.at("steps").get<int>();
+        f.offender = j.at("offender").get<std::string>();
+        f.length = j.at("length").get<double>();
+        f.final_distance = j.at("final_distance").get<double>();
+        f.min_terrain_clearance = num_of(j.at("min_terrain_clearance"));
+        f.min_obstacle_clearance = num_of(j.at("min_obstacle_clearance"));
+        f.min_uav_clearance = num_of(j.at("min_uav_clearance"));
+        f.out_of_bounds_steps = j.at("out_of_bounds_steps").get<int>();
+        f.penalised_steps = j.at("penalised_steps").get<std::array<int, 5>>();
+        for (const auto& p : j.at("waypoints")) f.waypoints.push_back({p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()});
+        for (const auto& p : j.at("plans")) {
+            StepLog s;
+            s.decision = {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()};
+            s.terms = {p.at(3).get<double>(), p.at(4).get<double>(), p.at(5).get<double>(), p.at(6).get<double>(),
+                       p.at(7).get<double>(), p.at(8).get<double>(), p.at(9).get<double>()};
+            s.fes = p.at(10).get<long long>();
+            s.visible_obstacles = p.at(11).get<int>();
+            f.log.push_back(s);
+        }
+        if (f.waypoints.size() != static_cast<std::size_t>(f.steps) + 1 || f.log.size() != static_cast<std::size_t>(f.steps))
+            throw std::invalid_argument("waypoint or plan count does not match steps");
+        return r;
+    } catch (const json::exception& e) {
+        throw std::invalid_argument(std::string("bad flight record: ") + e.what());
+    }
+}
+
+void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
+    const auto tmp = std::filesystem::path(file.string() + ".tmp");
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
+        out << content;
+        out.flush();
+        if (!out) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
+    }
+    std::filesystem::rename(tmp, file);
+}
+
+namespace {
+
+// Reads DIR/flights.jsonl: complete lines only; a torn last line is cut off.
+std::vector<json> read_log(const std::filesystem::path& file) {
+    std::vector<json> out;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return out;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string all = ss.str();
+    std::size_t pos = 0, valid = 0;
+    int line = 0;
+    while (pos < all.size()) {
+        const std::size_t nl = all.find('\n', pos);
+        ++line;
+        if (nl == std::string::npos) break;  // torn tail
+        const std::string text = all.substr(pos, nl - pos);
+        try {
+            out.push_back(json::parse(text));
+        } catch (const json::parse_error&) {
+            if (nl + 1 >= all.size()) break;  // an unparsable last line: torn
+            throw std::runtime_error(fmt::format("{}: line {}: not a JSON record", file.string(), line));
+        }
+        pos = nl + 1;
+        valid = pos;
+    }
+    if (valid < all.size()) std::filesystem::resize_file(file, valid);
+    return out;
+}
+
+class LogWriter {
+public:
+    explicit LogWriter(const std::filesystem::path& file) : file_(file) {
+        f_ = std::fopen(file.string().c_str(), "ab");
+        if (!f_) throw std::runtime_error(fmt::format("{}: cannot open the run log", file.string()));
+    }
+    ~LogWriter() {
+        if (f_) std::fclose(f_);
+    }
+    LogWriter(const LogWriter&) = delete;
+    LogWriter& operator=(const LogWriter&) = delete;
+    void append(const json& j) {
+        const std::string line = j.dump() + "\n";
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0)
+            throw std::runtime_error(fmt::format("{}: write failed", file_.string()));
+        ::fsync(fileno(f_));
+    }
+
+private:
+    std::filesystem::path file_;
+    std::FILE* f_ = nullptr;
+    std::mutex mutex_;
+};
+
+// The planned agent of test UAV `id` (experiment mode).
+PlannedAgent test_agent(const World& w, int id) {
+    const int mission = (id - 1) % 4 + 1;
+    const Mission m = missions(w.params.id).at(static_cast<std::size_t>(mission - 1));
+    PlannedAgent a;
+    a.id = id;
+    a.label = fmt::format("T.{}", id);
+    a.mission = mission;
+    a.group = "test";
+    a.sees = {"interference"};
+    a.radius = w.params.radius;
+    a.start = m.start;
+    a.target = m.end;
+    a.target_radius = w.params.target_radius;
+    a.time_limit = w.params.time_limit;
+    return a;
+}
+
+PscmOptions pscm_options(const UavStudy& s, const World& w, const UavAlgorithm& a) {
+    PscmOptions o;
+    o.optimizer = a.name;
+    o.optimizer_params = a.params;
+    o.population = s.population;
+    o.evaluations = s.evaluations;
+    o.base_seed = uav_base_seed(a.label, w.params.name, s.run_index);
+    o.fail_out_of_bounds = s.fail_out_of_bounds;
+    o.cost = w.params.cost;
+    o.cost.profile = s.profile;
+    return o;
+}
+
+}  // namespace
+
+std::vector<ScriptedAgent> interference_agents(const World& w) {
+    std::vector<ScriptedAgent> v;
+    for (const auto& u : w.interference) v.push_back(interference_agent(u, w.params.time_limit));
+    return v;
+}
+
+PursuitSetup pursuit_setup(const World& w) {
+    PursuitSetup p;
+    const Vec3 c{256.5, 256.5, 100};
+    p.evader = circle_evader(0, c, 120, 5.0 / 120.0, w.params.radius, w.params.time_limit + 1);
+    for (int i = 1; i <= 5; ++i) {
+        const double beta = (90.0 + 72.0 * (i - 1)) * kPi / 180.0;
+        PlannedAgent a;
+        a.id = i;
+        a.label = fmt::format("P.{}", i);
+        a.group = "swarm";
+        a.sees = {"swarm"};
+        a.radius = w.params.radius;
+        a.start = {c.x + 230 * std::cos(beta), c.y + 230 * std::sin(beta), c.z};
+        a.target_agent = 0;
+        a.target_radius = w.params.target_radius;
+        a.target_inclusive = true;
+        a.time_limit = w.params.time_limit;
+        p.pursuers.push_back(a);
+    }
+    return p;
+}
+
+FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& interference, const PscmOptions& o, int id) {
+    const Pscm pscm(w, o);
+    SimulationResult r = pscm.run(interference, {test_agent(w, id)});
+    return std::move(r.planned[0]);
+}
+
+UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    namespace fs = std::filesystem;
+    if (options.out.empty()) throw std::invalid_argument("a UAV study needs --out DIR");
+    fs::create_directories(options.out);
+    const fs::path study_file = options.out / "uav_study.json";
+    const fs::path log_file = options.out / "flights.jsonl";
+    if (fs::exists(study_file)) {
+        std::ifstream in(study_file);
+        json old;
+        try {
+            old = json::parse(in);
+        } catch (const json::parse_error&) {
+            old = nullptr;
+        }
+        if (old != study.document) {
+            if (!options.force)
+                throw std::invalid_argument(fmt::format(
+                    "{} holds another study ({}); use a new --out or --force (sets its run log aside)",
+                    options.out.string(), study_file.string()));
+            if (fs::exists(log_file)) fs::rename(log_file, options.out / "flights.jsonl.old");
+        }
+    }
+    write_file_atomic(study_file, study.document.dump(2) + "\n");
+
+    const World w = build_world(study.scenario);
+    std::vector<json> records = read_log(log_file);
+    std::set<std::string> done;
+    for (const auto& r : records)
+        if (r.contains("key")) done.insert(r["key"].get<std::string>());
+
+    struct Task {
+        std::size_t alg;
+        int uav;  // 0: the pursuit simulation
+        std::string key;
+    };
+    std::vector<Task> tasks;
+    const bool pursuit = study.kind == "uav-pursuit";
+    for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
+        if (pursuit) {
+            tasks.push_back({a, 0, study.algorithms[a].label});
+        } else {
+            for (int id : test_uav_ids(study)) tasks.push_back({a, id, fmt::format("{}/{}", study.algorithms[a].label, id)});
+        }
+    }
+    std::vector<Task> pending;
+    for (const auto& t : tasks)
+        if (!done.count(t.key)) pending.push_back(t);
+
+    UavRunSummary sum;
+    sum.flights_total = static_cast<int>(tasks.size());
+    sum.flights_skipped = static_cast<int>(tasks.size() - pending.size());
+    const std::vector<ScriptedAgent> interference = interference_agents(w);
+    {
+        LogWriter log(log_file);
+        std::mutex err_mutex;
+        std::string error;
+        int finished = 0;
+        const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+        for (std::size_t k = 0; k < pending.size(); ++k) {
+            {
+                std::lock_guard<std::mutex> lock(err_mutex);
+                if (!error.empty()) continue;
+            }
+            try {
+                const Task& t = pending[k];
+                const UavAlgorithm& alg = study.algorithms[t.alg];
+                const PscmOptions o = pscm_options(study, w, alg);
+                const auto f0 = std::chrono::steady_clock::now();
+                json line;
+                std::string what;
+                if (pursuit) {
+                    const PursuitSetup ps = pursuit_setup(w);
+                    const Pscm pscm(w, o);
+                    const SimulationResult r = pscm.run({ps.evader}, ps.pursuers);
+                    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+                    line = pursuit_to_json(alg.label, o.base_seed, secs, r);
+                    int caught = 0;
+                    for (const auto& f : r.planned) caught += f.status == Status::Reached;
+                    what = fmt::format("{}: {}/5 captured in {} steps", alg.label, caught, r.steps);
+                } else {
+                    FlightRecord rec;
+                    rec.algorithm = alg.label;
+                    rec.seed = o.base_seed;
+                    rec.flight = run_test_uav(w, interference, o, t.uav);
+                    rec.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+                    line = flight_to_json(rec);
+                    what = fmt::format("{} T.{}: {} after {} steps", alg.label, t.uav, to_string(rec.flight.status),
+                                       rec.flight.steps);
+                }
+                log.append(line);
+                std::lock_guard<std::mutex> lock(err_mutex);
+                ++finished;
+                if (options.progress)
+                    std::fprintf(stderr, "[%d/%zu] %s\n", finished + sum.flights_skipped, tasks.size(), what.c_str());
+            } catch (const std::exception& e) {
+                std::lock_guard<std::mutex> lock(err_mutex);
+                if (error.empty()) error = e.what();
+            }
+        }
+        if (!error.empty()) throw std::runtime_error(error);
+        sum.flights_run = finished;
+    }
+    records = read_log(log_file);
+    std::vector<json> keep;
+    std::set<std::string> wanted;
+    for (const auto& t : tasks) wanted.insert(t.key);
+    std::set<std::string> seen;
+    for (auto& r : records) {
+        const std::string key = r.value("key", "");
+        if (wanted.count(key) && seen.insert(key).second) keep.push_back(std::move(r));
+    }
+    UavStudy s = study;
+    if (!options.paper_tables.empty()) s.paper_tables = options.paper_tables;
+    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_uav_outputs(s, w, keep, options.out);
+    json timing = {{"flights_total", sum.flights_total},
+                   {"flights_run", sum.flights_run},
+                   {"flights_skipped", sum.flights_skipped},
+                   {"threads", options.threads > 0 ? options.threads : omp_get_max_threads()},
+                   {"wall_seconds", sum.wall_seconds}};
+    write_file_atomic(options.out / "timing.json", timing.dump(2) + "\n");
+    return sum;
+}
+
+}  // namespace mh::uav
