@@ -6,3 +6,10 @@ else()
   set(MH_SCOPE PUBLIC)
 endif()
 target_link_libraries(mh_cec2022 ${MH_SCOPE} mh_optimizers Eigen3::Eigen fmt::fmt)
+# The functions are written once for one point and for a pack of points
+# (cec2022/functions.hpp); no contraction into FMA and no errno handling keep
+# both instantiations to the same IEEE operations (bit-identical results) and
+# let sqrt vectorise.
+if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+  target_compile_options(mh_cec2022 PRIVATE -ffp-contract=off -fno-math-errno -Wno-psabi)
+endif()

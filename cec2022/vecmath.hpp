@@ -1,0 +1,202 @@
+// Elementary functions written once for a scalar `double` and for a pack of
+// points (`Pack`, a GCC vector of kLanes doubles), so that the single-point
+// and the batch paths of the CEC2022 functions run the same IEEE operations
+// in the same order and give the same bits. Only +, -, *, /, sqrt and bit
+// manipulation are used (no libm calls), so the compiler vectorises a pack
+// without a vector maths library, and -ffp-contract=off (set for this folder)
+// keeps it from fusing differently in the two paths.
+//
+// Accuracy (checked in tests/test_cec2022_math.cpp against libm): a few ulp
+// for exp and log on their whole range, and for sin/cos on |x| < 1e6 (the
+// Cody-Waite reduction below is exact for |x| < 2^20 * pi/2); beyond that
+// the error grows like ulp(x), i.e. like the conditioning of sin itself.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+// Passing a 32-byte vector by value changes the ABI without AVX; these are
+// inline functions used inside one translation unit, so that is harmless.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace mh::cec2022::vm {
+
+inline constexpr int kLanes = 4;
+using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
+using PackU = std::uint64_t __attribute__((vector_size(kLanes * sizeof(double))));
+
+template <class V> struct Bits;
+template <> struct Bits<double> { using type = std::uint64_t; };
+template <> struct Bits<Pack> { using type = PackU; };
+template <class V> using BitsOf = typename Bits<V>::type;
+
+template <class V> inline BitsOf<V> as_bits(V x) { return std::bit_cast<BitsOf<V>>(x); }
+template <class V> inline V from_bits(BitsOf<V> u) { return std::bit_cast<V>(u); }
+template <class V> inline V splat(double c) { return V{} + c; }
+
+// m ? a : b, lane by lane.
+template <class M, class V> inline V sel(M m, V a, V b) { return m ? a : b; }
+
+inline double sqrt(double x) { return std::sqrt(x); }
+inline Pack sqrt(Pack x) {
+    Pack r;
+    for (int i = 0; i < kLanes; ++i) r[i] = std::sqrt(x[i]);
+    return r;
+}
+
+template <class V> inline V abs(V x) { return from_bits<V>(as_bits(x) & 0x7fffffffffffffffULL); }
+
+inline constexpr double kMagic = 0x1.8p52;  // adding it rounds to an integer (|x| < 2^51)
+
+// Round to nearest (ties to even), exact for every double.
+template <class V> inline V rint(V x) {
+    const V r = (x + kMagic) - kMagic;
+    return sel(abs(x) < 0x1p51, r, x);
+}
+// floor(x), exact for every double.
+template <class V> inline V floor(V x) {
+    const V r = rint(x);
+    return sel(r > x, r - 1.0, r);
+}
+// fmod(x, m) for m > 0 an integer below 2^20 and |x| < 2^50 (exact there).
+template <class V> inline V fmod_pos(V x, double m) {
+    const V ax = abs(x);
+    V r = ax - floor(ax / m) * m;   // exact once the quotient is right
+    r = sel(r < 0.0, r + m, r);
+    r = sel(r >= m, r - m, r);
+    return from_bits<V>(as_bits(r) | (as_bits(x) & 0x8000000000000000ULL));
+}
+
+// e^x, correctly scaled into the subnormal range, 0 below, inf above.
+template <class V> inline V exp(V x) {
+    constexpr double kLog2e = 1.4426950408889634;
+    constexpr double kLn2Hi = 0x1.62e42fee00000p-1;  // 32 bits: k * kLn2Hi is exact
+    constexpr double kLn2Lo = 1.9082149292705877e-10;
+    x = sel(x < -746.0, splat<V>(-746.0), x);
+    x = sel(x > 710.0, splat<V>(710.0), x);
+    const V t = x * kLog2e + kMagic;
+    const V k = t - kMagic;
+    const V r = (x - k * kLn2Hi) - k * kLn2Lo;  // |r| <= ln2/2
+    // Taylor series to r^13 (truncation below 1e-17 relative).
+    V p = splat<V>(1.0 / 6227020800.0);
+    p = p * r + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    // 2^k as 2^(k + adj) * 2^-adj so that both factors are normal numbers.
+    const V adj = sel(k < -1000.0, splat<V>(1000.0), sel(k > 1000.0, splat<V>(-1000.0), splat<V>(0.0)));
+    const V post = sel(k < -1000.0, splat<V>(0x1p-1000), sel(k > 1000.0, splat<V>(0x1p1000), splat<V>(1.0)));
+    const auto ki = as_bits((k + adj) + kMagic) - as_bits(kMagic);  // integer k + adj, two's complement
+    const V scale = from_bits<V>((ki + 1023) << 52);
+    return (p * scale) * post;
+}
+
+// Natural logarithm: -inf at 0, NaN below, inf at inf.
+template <class V> inline V log(V x) {
+    constexpr double kLn2Hi = 0x1.62e42fee00000p-1;
+    constexpr double kLn2Lo = 1.9082149292705877e-10;
+    const auto tiny = x < 0x1p-1022;
+    const V xs = sel(tiny, x * 0x1p54, x);
+    const auto u = as_bits(xs);
+    const V e_raw = from_bits<V>((u >> 52) | as_bits(0x1p52)) - 0x1p52;  // biased exponent, 0..2047
+    V m = from_bits<V>((u & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);  // [1, 2)
+    V e = e_raw - sel(tiny, splat<V>(1023.0 + 54.0), splat<V>(1023.0));
+    const auto big = m > 1.4142135623730951;
+    m = sel(big, m * 0.5, m);
+    e = sel(big, e + 1.0, e);
+    const V f = (m - 1.0) / (m + 1.0);  // |f| <= 0.1716
+    const V s = f * f;
+    // log(m) = 2 atanh(f) = f * (2 + 2/3 s + 2/5 s^2 + ...), to s^11.
+    V p = splat<V>(2.0 / 23.0);
+    p = p * s + 2.0 / 21.0;
+    p = p * s + 2.0 / 19.0;
+    p = p * s + 2.0 / 17.0;
+    p = p * s + 2.0 / 15.0;
+    p = p * s + 2.0 / 13.0;
+    p = p * s + 2.0 / 11.0;
+    p = p * s + 2.0 / 9.0;
+    p = p * s + 2.0 / 7.0;
+    p = p * s + 2.0 / 5.0;
+    p = p * s + 2.0 / 3.0;
+    const V lm = f * 2.0 + f * s * p;
+    V r = e * kLn2Hi + (lm + e * kLn2Lo);
+    r = sel(x == 0.0, splat<V>(-HUGE_VAL), r);
+    r = sel(x < 0.0, splat<V>(NAN), r);
+    r = sel(x == HUGE_VAL, splat<V>(HUGE_VAL), r);
+    r = sel(x != x, x, r);
+    return r;
+}
+
+// b^e for b >= 0 (0^e = 0 for e > 0).
+template <class V> inline V pow_pos(V b, double e) {
+    return sel(b == 0.0, splat<V>(0.0), exp(log(b) * e));
+}
+
+namespace detail {
+// sin and cos of r, |r| <= pi/4, by their Taylor series (truncation < 1e-19).
+template <class V> inline V sin_poly(V r) {
+    const V s = r * r;
+    V p = splat<V>(1.0 / 355687428096000.0);  // 1/17!
+    p = p * s - 1.0 / 1307674368000.0;
+    p = p * s + 1.0 / 6227020800.0;
+    p = p * s - 1.0 / 39916800.0;
+    p = p * s + 1.0 / 362880.0;
+    p = p * s - 1.0 / 5040.0;
+    p = p * s + 1.0 / 120.0;
+    p = p * s - 1.0 / 6.0;
+    return r + r * s * p;
+}
+template <class V> inline V cos_poly(V r) {
+    const V s = r * r;
+    V p = splat<V>(1.0 / 6402373705728000.0);  // 1/18!
+    p = p * s - 1.0 / 20922789888000.0;
+    p = p * s + 1.0 / 87178291200.0;
+    p = p * s - 1.0 / 479001600.0;
+    p = p * s + 1.0 / 3628800.0;
+    p = p * s - 1.0 / 40320.0;
+    p = p * s + 1.0 / 720.0;
+    p = p * s - 1.0 / 24.0;
+    p = p * s + 0.5;
+    return 1.0 - s * p;
+}
+// x = q * pi/2 + r; returns r, q (mod 2^64) through `q`.
+template <class V> inline V reduce(V x, BitsOf<V>& q) {
+    constexpr double kTwoOverPi = 0.6366197723675814;
+    constexpr double kP1 = 0x1.921fb54400000p+0;  // pi/2 in three 33-bit pieces
+    constexpr double kP2 = 0x1.0b4611a600000p-34;
+    constexpr double kP3 = 0x1.3198a2e000000p-69;
+    constexpr double kP4 = 8.4784276603689e-32;
+    const V t = x * kTwoOverPi + kMagic;
+    const V k = t - kMagic;
+    q = as_bits(t) - as_bits(kMagic);
+    return (((x - k * kP1) - k * kP2) - k * kP3) - k * kP4;
+}
+}  // namespace detail
+
+template <class V> inline V sin(V x) {
+    BitsOf<V> q;
+    const V r = detail::reduce(x, q);
+    const V s = detail::sin_poly(r), c = detail::cos_poly(r);
+    const V v = sel((q & 1) != 0, c, s);
+    return from_bits<V>(as_bits(v) ^ ((q & 2) << 62));
+}
+
+template <class V> inline V cos(V x) {
+    BitsOf<V> q;
+    const V r = detail::reduce(x, q);
+    const V s = detail::sin_poly(r), c = detail::cos_poly(r);
+    const V v = sel((q & 1) != 0, s, c);
+    return from_bits<V>(as_bits(v) ^ (((q + 1) & 2) << 62));
+}
+
+}  // namespace mh::cec2022::vm

@@ -1,0 +1,196 @@
+// `mhbench eval` (any suite) and `mhbench check cec2022`.
+#include <cmath>
+#include <charconv>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "experiments/problems.hpp"
+#include "tools/command.hpp"
+
+namespace mh::cli {
+namespace {
+
+struct EvalArgs {
+    std::string problem;
+    int dim = 0;
+    std::string data_dir;
+    std::string input = "-";
+};
+
+// One point a line: `dim` numbers separated by spaces, tabs or commas. Blank
+// lines are skipped. Throws naming the source and the line.
+std::vector<double> read_points(std::istream& in, const std::string& source, int dim) {
+    std::vector<double> xs;
+    std::string line;
+    int lineno = 0;
+    while (std::getline(in, line)) {
+        ++lineno;
+        std::vector<double> row;
+        std::size_t pos = 0;
+        bool any = false;
+        auto sep = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
+        while (pos < line.size()) {
+            while (pos < line.size() && sep(line[pos])) ++pos;
+            if (pos >= line.size()) break;
+            std::size_t end = pos;
+            while (end < line.size() && !sep(line[end])) ++end;
+            any = true;
+            const char* b = line.data() + pos;
+            const char* e = line.data() + end;
+            if (*b == '+') ++b;
+            double v = 0;
+            const auto r = std::from_chars(b, e, v);
+            if (r.ec == std::errc::result_out_of_range)
+                throw std::runtime_error(fmt::format("{}:{}: coordinate {} '{}' is out of the range of a double",
+                                                     source, lineno, row.size() + 1, line.substr(pos, end - pos)));
+            if (r.ec != std::errc() || r.ptr != e)
+                throw std::runtime_error(fmt::format("{}:{}: coordinate {} '{}' is not a number", source, lineno,
+                                                     row.size() + 1, line.substr(pos, end - pos)));
+            if (!std::isfinite(v))
+                throw std::runtime_error(fmt::format("{}:{}: coordinate {} is {} (NaN and Inf are not points)", source,
+                                                     lineno, row.size() + 1, line.substr(pos, end - pos)));
+            row.push_back(v);
+            pos = end;
+        }
+        if (!any) continue;
+        if (static_cast<int>(row.size()) != dim)
+            throw std::runtime_error(
+                fmt::format("{}:{}: {} coordinates, expected {} (--dim)", source, lineno, row.size(), dim));
+        xs.insert(xs.end(), row.begin(), row.end());
+    }
+    if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", source));
+    return xs;
+}
+
+void run_eval(const EvalArgs& a) {
+    ProblemOptions opt;
+    if (!a.data_dir.empty()) opt.data_dir = a.data_dir;
+    const auto problem = make_problem(a.problem, a.dim, opt);
+    std::vector<double> xs;
+    if (a.input == "-") {
+        xs = read_points(std::cin, "<stdin>", a.dim);
+    } else {
+        std::ifstream in(a.input);
+        if (!in) throw std::runtime_error(fmt::format("{}: cannot open the points file", a.input));
+        xs = read_points(in, a.input, a.dim);
+    }
+    std::vector<double> f(xs.size() / static_cast<std::size_t>(a.dim));
+    problem->evaluate_batch(xs, f);
+    std::string out;
+    for (double v : f) out += fmt::format("{:.17g}\n", v);
+    std::fwrite(out.data(), 1, out.size(), stdout);
+}
+
+struct CheckArgs {
+    std::string suite;
+    std::string reference;
+    std::string data_dir;
+    double tolerance = 1e-10;
+};
+
+void run_check(const CheckArgs& a) {
+    if (a.suite != "cec2022")
+        throw std::invalid_argument(fmt::format("check: no reference check for suite '{}' (only cec2022)", a.suite));
+    std::filesystem::path ref = a.reference;
+    if (ref.empty()) {
+        const char* shared = std::getenv("MHBENCH_SHARED");
+        if (!shared || !*shared)
+            throw std::invalid_argument(
+                "check cec2022: no reference file: give --reference FILE or set MHBENCH_SHARED (the file is "
+                "$MHBENCH_SHARED/cec2022/reference_values.json)");
+        ref = std::filesystem::path(shared) / "cec2022" / "reference_values.json";
+    }
+    std::ifstream in(ref);
+    if (!in) throw std::runtime_error(fmt::format("{}: cannot open the reference file", ref.string()));
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(fmt::format("{}: not valid JSON: {}", ref.string(), e.what()));
+    }
+    if (!j.is_object() || !j.contains("cases") || !j["cases"].is_array())
+        throw std::runtime_error(fmt::format("{}: expected an object with an array \"cases\"", ref.string()));
+    ProblemOptions opt;
+    if (!a.data_dir.empty()) opt.data_dir = a.data_dir;
+    std::map<std::pair<int, int>, std::unique_ptr<Problem>> problems;
+    std::size_t ok = 0, total = 0;
+    double worst = 0;
+    std::string worst_at = "-";
+    const auto& cases = j["cases"];
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const auto& c = cases[i];
+        auto bad = [&](const std::string& what) {
+            return std::runtime_error(fmt::format("{}: case {}: {}", ref.string(), i + 1, what));
+        };
+        if (!c.is_object()) throw bad("not an object");
+        for (const char* key : {"function", "dimension", "x", "f"})
+            if (!c.contains(key)) throw bad(fmt::format("missing \"{}\"", key));
+        if (!c["function"].is_number_integer() || !c["dimension"].is_number_integer())
+            throw bad("\"function\" and \"dimension\" must be integers");
+        if (!c["f"].is_number()) throw bad("\"f\" must be a number");
+        if (!c["x"].is_array()) throw bad("\"x\" must be an array of numbers");
+        const int fn = c["function"].get<int>();
+        const int dim = c["dimension"].get<int>();
+        std::vector<double> x;
+        for (const auto& v : c["x"]) {
+            if (!v.is_number()) throw bad("\"x\" must be an array of numbers");
+            x.push_back(v.get<double>());
+        }
+        if (static_cast<int>(x.size()) != dim)
+            throw bad(fmt::format("\"x\" has {} coordinates, \"dimension\" is {}", x.size(), dim));
+        auto& p = problems[{fn, dim}];
+        if (!p) p = make_problem(fmt::format("cec2022:F{}", fn), dim, opt);
+        const double want = c["f"].get<double>();
+        const double got = p->evaluate(x);
+        const double rel = std::fabs(got - want) / std::fabs(want);
+        ++total;
+        if (rel <= a.tolerance) ++ok;
+        if (!(rel <= worst)) {  // also catches NaN
+            worst = rel;
+            worst_at = fmt::format("case {} (F{}, D = {}{}): {:.17g}, reference {:.17g}", i + 1, fn, dim,
+                                   c.contains("kind") && c["kind"].is_string()
+                                       ? ", " + c["kind"].get<std::string>()
+                                       : std::string(),
+                                   got, want);
+        }
+    }
+    fmt::print("{}: {}/{} points within relative error {:g}\n", ref.string(), ok, total, a.tolerance);
+    fmt::print("worst relative error: {:.3g} at {}\n", worst, worst_at);
+    if (ok != total || total == 0) exit_with(1);
+}
+
+void setup(CLI::App& app) {
+    auto eval_args = std::make_shared<EvalArgs>();
+    auto* eval = app.add_subcommand("eval", "Evaluate points (one a line, from FILE or stdin) on a problem");
+    eval->add_option("--problem", eval_args->problem, "SUITE:FUNCTION, e.g. cec2022:F6")->required();
+    eval->add_option("--dim", eval_args->dim, "Dimension")->required();
+    eval->add_option("--data-dir", eval_args->data_dir, "Suite data directory (CEC2022: the official input_data)");
+    eval->add_option("input", eval_args->input, "Points file, '-' for standard input (default)");
+    eval->callback([eval_args] { run_eval(*eval_args); });
+
+    auto check_args = std::make_shared<CheckArgs>();
+    auto* check = app.add_subcommand("check", "Compare a suite against reference values");
+    check->add_option("suite", check_args->suite, "Suite (cec2022)")->required();
+    check->add_option("--reference", check_args->reference,
+                      "Reference file (reference_values.json format); default $MHBENCH_SHARED/cec2022/reference_values.json");
+    check->add_option("--data-dir", check_args->data_dir, "CEC2022 data directory");
+    check->add_option("--tolerance", check_args->tolerance, "Largest accepted relative error (default 1e-10)");
+    check->callback([check_args] { run_check(*check_args); });
+}
+
+}  // namespace
+}  // namespace mh::cli
+
+MH_REGISTER_COMMAND(cec2022, 30, mh::cli::setup)
