@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cec2022/functions.hpp"
+#include "cec2022/kernels_avx2.hpp"
 
 namespace mh::cec2022 {
 
@@ -229,7 +230,7 @@ public:
     double evaluate(std::span<const double> x) const override {
         if (x.size() != static_cast<std::size_t>(d_.dim))
             throw std::invalid_argument(fmt::format("{}: point of {} coordinates, expected {}", name(), x.size(), d_.dim));
-        return detail::evaluate<double>(d_, x.data());
+        return kernel::evaluate<double>(d_, x.data());
     }
 
     void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
@@ -237,22 +238,21 @@ public:
         if (xs.size() != out.size() * n)
             throw std::invalid_argument(fmt::format("{}: batch of {} values for {} coordinates (dimension {})", name(),
                                                     out.size(), xs.size(), d_.dim));
-        constexpr auto L = static_cast<std::size_t>(vm::kLanes);
         const std::size_t count = out.size();
-        std::size_t i = 0;
-        for (; i + L <= count; i += L) {
-            vm::Pack x[detail::kMaxDim];
-            const double* p = xs.data() + i * n;
-            for (std::size_t j = 0; j < n; ++j)
-                for (std::size_t l = 0; l < L; ++l) x[j][l] = p[l * n + j];
-            const vm::Pack f = detail::evaluate<vm::Pack>(d_, x);
-            for (std::size_t l = 0; l < L; ++l) out[i + l] = f[l];
-        }
-        for (; i < count; ++i) out[i] = detail::evaluate<double>(d_, xs.data() + i * n);
+#ifdef MHBENCH_CEC2022_HAVE_AVX2
+        std::size_t i = avx2_ ? avx2::evaluate_packs(d_, xs.data(), count, out.data())
+                              : kernel::evaluate_packs(d_, xs.data(), count, out.data());
+#else
+        std::size_t i = kernel::evaluate_packs(d_, xs.data(), count, out.data());
+#endif
+        for (; i < count; ++i) out[i] = kernel::evaluate<double>(d_, xs.data() + i * n);
     }
 
 private:
     Instance d_;
+#ifdef MHBENCH_CEC2022_HAVE_AVX2
+    bool avx2_ = avx2::supported();
+#endif
 };
 
 }  // namespace

@@ -11,35 +11,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "cec2022/instance.hpp"
 #include "cec2022/vecmath.hpp"
 
-namespace mh::cec2022::detail {
+namespace mh::cec2022::inline MHBENCH_CEC2022_ISA::kernel {
 
-inline constexpr int kMaxDim = 20;
-inline constexpr int kMaxComponents = 6;
+using ::mh::cec2022::detail::Instance;
+using ::mh::cec2022::detail::kMaxComponents;
+using ::mh::cec2022::detail::kMaxDim;
+
 inline constexpr double kPi = 3.1415926535897932384626433832795029;
 inline constexpr double kE = 2.7182818284590452353602874713526625;
-
-// Everything a function needs, read and precomputed once.
-struct Instance {
-    int function = 0;  // 1..12
-    int dim = 0;
-    int components = 1;          // composition: number of component functions
-    std::vector<double> shift;   // components x dim
-    std::vector<double> matrix;  // components x dim x dim, row-major; hybrids: rows permuted by the shuffle
-    std::vector<int> shuffle;    // hybrids: the official 1-based permutation
-    int segments = 0;            // hybrids: segment starts and lengths
-    std::array<int, 6> seg_start{}, seg_len{};
-    std::array<double, 6> katsuura_exp{};  // 10 / n^1.2 for the segment (or dim) it serves
-    std::array<double, 6> katsuura_scale{};  // 10 / n / n
-    std::vector<double> ellips_coef;  // 10^(6 i / (dim - 1)), as pow() gives it
-    std::array<double, kMaxDim> griewank_div{};  // sqrt(1 + i)
-    // F1 on an orthogonal matrix: |M v|^2 = |v|^2 and c.(M v) = (M^T c).v.
-    bool zakharov_fast = false;
-    std::array<double, kMaxDim> zakharov_w{};
-    // Composition: -1 / (2 dim delta^2) per component.
-    std::array<double, kMaxComponents> cf_expcoef{};
-};
 
 using vm::sel;
 using vm::splat;
@@ -326,7 +308,7 @@ template <class V> inline V evaluate(const Instance& d, const V* x) {
             return rosenbrock(z, n) + 400.0;
         case 3:
             // QUIRK 1: the official schaffer_F7_func rotates into z but then reads y,
-            // the shifted and scaled vector before rotation; the rotation is dead code.
+            // the shifted vector before rotation (scale 1.0): the rotation is dead code.
             for (int j = 0; j < n; ++j) z[j] = (x[j] - o[j]) * 1.0;
             return schaffer_f7(z, n) + 600.0;
         case 4:
@@ -454,4 +436,21 @@ template <class V> inline V evaluate(const Instance& d, const V* x) {
     }
 }
 
-}  // namespace mh::cec2022::detail
+// Evaluates the first count - count % kLanes points of xs (row-major) in
+// packs; returns how many it did.
+inline std::size_t evaluate_packs(const Instance& d, const double* xs, std::size_t count, double* out) {
+    constexpr auto L = static_cast<std::size_t>(vm::kLanes);
+    const auto n = static_cast<std::size_t>(d.dim);
+    std::size_t i = 0;
+    for (; i + L <= count; i += L) {
+        vm::Pack x[kMaxDim];
+        const double* p = xs + i * n;
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t l = 0; l < L; ++l) x[j][l] = p[l * n + j];
+        const vm::Pack f = evaluate<vm::Pack>(d, x);
+        for (std::size_t l = 0; l < L; ++l) out[i + l] = f[l];
+    }
+    return i;
+}
+
+}  // namespace mh::cec2022::MHBENCH_CEC2022_ISA::kernel

@@ -20,9 +20,25 @@
 // inline functions used inside one translation unit, so that is harmless.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-namespace mh::cec2022::vm {
+// Each instruction-set build of these functions lives in its own inline
+// namespace (isa_base, isa_avx2), so that inline functions compiled for different
+// targets never merge at link time.
+#ifndef MHBENCH_CEC2022_ISA
+#define MHBENCH_CEC2022_ISA isa_base
+#endif
 
-inline constexpr int kLanes = 4;
+namespace mh::cec2022::inline MHBENCH_CEC2022_ISA::vm {
+
+// Lanes per pack: the width of the widest vector unit the build targets
+// (SSE2: 2 doubles, AVX: 4), so that every pack operation is one instruction.
+#ifndef MHBENCH_CEC2022_LANES
+#if defined(__AVX__)
+#define MHBENCH_CEC2022_LANES 4
+#else
+#define MHBENCH_CEC2022_LANES 2
+#endif
+#endif
+inline constexpr int kLanes = MHBENCH_CEC2022_LANES;
 using Pack = double __attribute__((vector_size(kLanes * sizeof(double))));
 using PackU = std::uint64_t __attribute__((vector_size(kLanes * sizeof(double))));
 
@@ -199,4 +215,4 @@ template <class V> inline V cos(V x) {
     return from_bits<V>(as_bits(v) ^ (((q + 1) & 2) << 62));
 }
 
-}  // namespace mh::cec2022::vm
+}  // namespace mh::cec2022::MHBENCH_CEC2022_ISA::vm
