@@ -65,10 +65,12 @@ template <class V> inline V abs(V x) { return from_bits<V>(as_bits(x) & 0x7fffff
 
 inline constexpr double kMagic = 0x1.8p52;  // adding it rounds to an integer (|x| < 2^51)
 
-// Round to nearest (ties to even), exact for every double.
+// Round to nearest (ties to even), exact for every double: below 2^52,
+// adding 2^52 to |x| leaves no fraction bits; from 2^52 on, x is an integer.
 template <class V> inline V rint(V x) {
-    const V r = (x + kMagic) - kMagic;
-    return sel(abs(x) < 0x1p51, r, x);
+    const V ax = abs(x);
+    const V r = sel(ax < 0x1p52, (ax + 0x1p52) - 0x1p52, ax);
+    return from_bits<V>(as_bits(r) | (as_bits(x) & 0x8000000000000000ULL));
 }
 // floor(x), exact for every double.
 template <class V> inline V floor(V x) {
