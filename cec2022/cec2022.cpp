@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "cec2022/functions.hpp"
-#include "cec2022/kernels_avx2.hpp"
+#include "cec2022/kernels_x86.hpp"
 
 namespace mh::cec2022 {
 
@@ -239,9 +239,10 @@ public:
             throw std::invalid_argument(fmt::format("{}: batch of {} values for {} coordinates (dimension {})", name(),
                                                     out.size(), xs.size(), d_.dim));
         const std::size_t count = out.size();
-#ifdef MHBENCH_CEC2022_HAVE_AVX2
-        std::size_t i = avx2_ ? avx2::evaluate_packs(d_, xs.data(), count, out.data())
-                              : kernel::evaluate_packs(d_, xs.data(), count, out.data());
+#ifdef MHBENCH_CEC2022_X86_DISPATCH
+        std::size_t i = isa_ == x86::Isa::avx512 ? x86::evaluate_packs_avx512(d_, xs.data(), count, out.data())
+                        : isa_ == x86::Isa::avx2 ? x86::evaluate_packs_avx2(d_, xs.data(), count, out.data())
+                                                 : kernel::evaluate_packs(d_, xs.data(), count, out.data());
 #else
         std::size_t i = kernel::evaluate_packs(d_, xs.data(), count, out.data());
 #endif
@@ -250,12 +251,35 @@ public:
 
 private:
     Instance d_;
-#ifdef MHBENCH_CEC2022_HAVE_AVX2
-    bool avx2_ = avx2::supported();
+#ifdef MHBENCH_CEC2022_X86_DISPATCH
+    x86::Isa isa_ = x86::best();
 #endif
 };
 
 }  // namespace
+
+#ifdef MHBENCH_CEC2022_X86_DISPATCH
+namespace x86 {
+Isa best() {
+    // MHBENCH_CEC2022_ISA=base|avx2|avx512 caps the choice (for benchmarks and tests).
+    static const Isa chosen = [] {
+        Isa cap = Isa::avx512;
+        if (const char* e = std::getenv("MHBENCH_CEC2022_ISA"); e && *e) {
+            const std::string v = e;
+            cap = v == "base" ? Isa::base : v == "avx2" ? Isa::avx2 : Isa::avx512;
+        }
+        __builtin_cpu_init();
+        if (cap >= Isa::avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+            __builtin_cpu_supports("avx512vl"))
+            return Isa::avx512;
+        if (cap >= Isa::avx2 && __builtin_cpu_supports("avx2")) return Isa::avx2;
+        return Isa::base;
+    }();
+    return chosen;
+}
+const char* name(Isa isa) { return isa == Isa::avx512 ? "avx512" : isa == Isa::avx2 ? "avx2" : "base"; }
+}  // namespace x86
+#endif
 
 std::unique_ptr<Problem> make_problem(int function, int dim, const fs::path& data_dir,
                                       std::optional<std::pair<double, double>> bounds) {

@@ -111,12 +111,12 @@ template <class V> inline V levy(const V* z, int n) {
     auto sq = [](V a) { return a * a; };
     const V w0 = 1.0 + z[0] / 4.0;
     const V wl = 1.0 + z[n - 1] / 4.0;
-    const V term1 = sq(vm::sin(kPi * w0));
-    const V term3 = sq(wl - 1.0) * (1.0 + sq(vm::sin(2.0 * kPi * wl)));
+    const V term1 = vm::sin2(kPi * w0);
+    const V term3 = sq(wl - 1.0) * (1.0 + vm::sin2(2.0 * kPi * wl));
     V sum = splat<V>(0.0);
     for (int i = 0; i < n - 1; ++i) {
         const V wi = 1.0 + z[i] / 4.0;
-        sum = sum + sq(wi - 1.0) * (1.0 + 10.0 * sq(vm::sin(kPi * wi + 1.0)));
+        sum = sum + sq(wi - 1.0) * (1.0 + 10.0 * vm::sin2(kPi * wi + 1.0));
     }
     return term1 + sum + term3;
 }
@@ -126,9 +126,9 @@ template <class V> inline V schaffer_f7(const V* y, int n) {
     V f = splat<V>(0.0);
     for (int i = 0; i < n - 1; ++i) {
         const V s = vm::sqrt(y[i] * y[i] + y[i + 1] * y[i + 1]);
-        const V t = vm::sin(50.0 * vm::pow_pos(s, 0.2));
+        const V t2 = vm::sin2(50.0 * vm::pow_pos(s, 0.2));
         const V r = vm::sqrt(s);
-        f = f + (r + r * t * t);
+        f = f + (r + r * t2);
     }
     return f * f / static_cast<double>(n - 1) / static_cast<double>(n - 1);
 }
@@ -230,8 +230,7 @@ template <class V> inline V grie_rosen(const V* zin, int n) {  // zin scaled by 
 template <class V> inline V escaffer6(const V* z, int n) {
     auto term = [](V a, V b) {
         const V s = a * a + b * b;
-        V t1 = vm::sin(vm::sqrt(s));
-        t1 = t1 * t1;
+        const V t1 = vm::sin2(vm::sqrt(s));
         const V t2 = 1.0 + 0.001 * s;
         return 0.5 + (t1 - 0.5) / (t2 * t2);
     };

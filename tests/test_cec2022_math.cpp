@@ -36,17 +36,25 @@ TEST(Cec2022Math, ExpLogWithinTwoUlps) {
     EXPECT_LE(worst_log, 2.0);
 }
 
+// Near a zero of the function the error is absolute (in units of 2^-53).
+double trig_error(double mine, double ref) {
+    return std::fabs(ref) > 1e-3 ? ulps(mine, ref) : std::fabs(mine - ref) / 0x1p-53;
+}
+
 TEST(Cec2022Math, SinCosWithinTwoUlpsOrAbsolute1e16) {
     mh::Rng rng(2);
-    double worst = 0;
+    double worst_sin = 0, worst_cos = 0, worst_sin2 = 0;
     for (int i = 0; i < 200000; ++i) {
         const double x = rng.uniform(-1, 1) * std::pow(10.0, i % 6);
-        for (auto [mine, ref] : {std::pair{vm::sin(x), std::sin(x)}, std::pair{vm::cos(x), std::cos(x)}}) {
-            const double e = std::fabs(ref) > 1e-3 ? ulps(mine, ref) : std::fabs(mine - ref) / 0x1p-53;
-            worst = std::fmax(worst, e);
-        }
+        const double sx = std::sin(x);
+        worst_sin = std::fmax(worst_sin, trig_error(vm::sin(x), sx));
+        worst_cos = std::fmax(worst_cos, trig_error(vm::cos(x), std::cos(x)));
+        // against sin(x)^2 rounded twice, itself up to 1.5 ulp off
+        worst_sin2 = std::fmax(worst_sin2, trig_error(vm::sin2(x), sx * sx));
     }
-    EXPECT_LE(worst, 2.0);
+    EXPECT_LE(worst_sin, 2.0);
+    EXPECT_LE(worst_cos, 2.0);
+    EXPECT_LE(worst_sin2, 4.0);
 }
 
 TEST(Cec2022Math, SpecialValues) {
@@ -90,10 +98,12 @@ TEST(Cec2022Math, PackLanesEqualScalarBitForBit) {
     for (int i = 0; i < 20000; ++i) {
         vm::Pack x{};
         for (int l = 0; l < vm::kLanes; ++l) x[l] = rng.uniform(-1, 1) * std::pow(10.0, (i + l) % 7);
+        const vm::Pack s2 = vm::sin2(x);
         const vm::Pack s = vm::sin(x), c = vm::cos(x), e = vm::exp(x), g = vm::log(vm::abs(x)), f = vm::floor(x);
         for (int l = 0; l < vm::kLanes; ++l) {
             EXPECT_EQ(std::bit_cast<std::uint64_t>(s[l]), std::bit_cast<std::uint64_t>(vm::sin(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(c[l]), std::bit_cast<std::uint64_t>(vm::cos(x[l])));
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(s2[l]), std::bit_cast<std::uint64_t>(vm::sin2(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(e[l]), std::bit_cast<std::uint64_t>(vm::exp(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(g[l]), std::bit_cast<std::uint64_t>(vm::log(std::fabs(x[l]))));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(f[l]), std::bit_cast<std::uint64_t>(vm::floor(x[l])));
