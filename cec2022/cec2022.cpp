@@ -1,5 +1,6 @@
 #include "cec2022/cec2022.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -261,21 +262,21 @@ private:
 #ifdef MHBENCH_CEC2022_X86_DISPATCH
 namespace x86 {
 Isa best() {
-    // MHBENCH_CEC2022_ISA=base|avx2|avx512 caps the choice (for benchmarks and tests).
-    static const Isa chosen = [] {
-        Isa cap = Isa::avx512;
-        if (const char* e = std::getenv("MHBENCH_CEC2022_ISA"); e && *e) {
-            const std::string v = e;
-            cap = v == "base" ? Isa::base : v == "avx2" ? Isa::avx2 : Isa::avx512;
-        }
+    static const Isa supported = [] {
         __builtin_cpu_init();
-        if (cap >= Isa::avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
             __builtin_cpu_supports("avx512vl"))
             return Isa::avx512;
-        if (cap >= Isa::avx2 && __builtin_cpu_supports("avx2")) return Isa::avx2;
-        return Isa::base;
+        return __builtin_cpu_supports("avx2") ? Isa::avx2 : Isa::base;
     }();
-    return chosen;
+    // MHBENCH_CEC2022_ISA=base|avx2|avx512 caps the choice (for benchmarks and
+    // tests); read whenever a problem is made.
+    Isa cap = Isa::avx512;
+    if (const char* e = std::getenv("MHBENCH_CEC2022_ISA"); e && *e) {
+        const std::string v = e;
+        cap = v == "base" ? Isa::base : v == "avx2" ? Isa::avx2 : Isa::avx512;
+    }
+    return std::min(cap, supported);
 }
 const char* name(Isa isa) { return isa == Isa::avx512 ? "avx512" : isa == Isa::avx2 ? "avx2" : "base"; }
 }  // namespace x86

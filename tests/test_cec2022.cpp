@@ -5,11 +5,15 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <thread>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "cec2022/cec2022.hpp"
 #include "experiments/problems.hpp"
@@ -136,7 +140,25 @@ std::vector<double> test_points(int d, int n, std::uint64_t seed) {
     return xs;
 }
 
-TEST(Cec2022, BatchIsBitIdenticalToSingle) {
+// Caps the pack kernel chosen for problems made while it lives (base: the
+// build's own, avx2, avx512: the run-time ones where the CPU has them).
+struct IsaCap {
+    explicit IsaCap(const char* isa) {
+        if (const char* e = std::getenv("MHBENCH_CEC2022_ISA")) saved = e, had = true;
+        ::setenv("MHBENCH_CEC2022_ISA", isa, 1);
+    }
+    ~IsaCap() {
+        if (had) ::setenv("MHBENCH_CEC2022_ISA", saved.c_str(), 1);
+        else ::unsetenv("MHBENCH_CEC2022_ISA");
+    }
+    std::string saved;
+    bool had = false;
+};
+
+class BatchKernels : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BatchKernels, BatchIsBitIdenticalToSingle) {
+    const IsaCap cap(GetParam());
     const auto dir = mh::test::cec2022_data_dir();
     for (const auto [f, d] : defined_pairs()) {
         const auto p = make_problem(f, d, dir);
@@ -159,6 +181,24 @@ TEST(Cec2022, BatchIsBitIdenticalToSingle) {
         }
     }
 }
+
+TEST_P(BatchKernels, ReferencePointsInBatches) {
+    const IsaCap cap(GetParam());
+    const auto dir = mh::test::cec2022_data_dir();
+    std::map<std::pair<int, int>, std::vector<mh::test::ReferenceCase>> groups;
+    for (const auto& c : mh::test::cec2022_reference()) groups[{c.function, c.dim}].push_back(c);
+    for (const auto& [key, cs] : groups) {
+        const auto p = make_problem(key.first, key.second, dir);
+        std::vector<double> xs;
+        for (const auto& c : cs) xs.insert(xs.end(), c.x.begin(), c.x.end());
+        std::vector<double> out(cs.size());
+        p->evaluate_batch(xs, out);
+        for (std::size_t i = 0; i < cs.size(); ++i)
+            EXPECT_LE(rel(out[i], cs[i].f), 1e-10) << "F" << key.first << " D=" << key.second << " " << cs[i].kind;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Isa, BatchKernels, ::testing::Values("base", "avx2", "avx512"));
 
 TEST(Cec2022, WrongSizesAreRejected) {
     const auto p = make_problem(1, 10, mh::test::cec2022_data_dir());
@@ -208,7 +248,11 @@ TEST(Cec2022, SuiteIsRegisteredWithItsFunctionsAndDimensions) {
     EXPECT_EQ(s.functions.back(), "F12");
     EXPECT_EQ(s.dimensions, (std::vector<int>{2, 10, 20}));
     for (int f = 1; f <= 12; ++f)
-        for (int d : {2, 10, 20}) EXPECT_EQ(s.defined("F" + std::to_string(f), d), !(d == 2 && f >= 6 && f <= 8));
+        for (int d : {2, 10, 20}) {
+            const std::string name = s.functions[static_cast<std::size_t>(f - 1)];
+            EXPECT_EQ(name, fmt::format("F{}", f));
+            EXPECT_EQ(s.defined(name, d), !(d == 2 && f >= 6 && f <= 8));
+        }
     EXPECT_FALSE(s.defined("F1", 5));
     EXPECT_FALSE(s.defined("F13", 10));
     EXPECT_FALSE(s.defined("F01", 10));
