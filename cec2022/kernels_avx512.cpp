@@ -14,7 +14,7 @@
 #ifdef MHBENCH_CEC2022_X86_DISPATCH
 
 #pragma GCC push_options
-#pragma GCC target("avx512f,avx512dq,avx512vl,avx2")
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx2,prefer-vector-width=512")
 #undef MHBENCH_CEC2022_LANES
 #define MHBENCH_CEC2022_ISA isa_avx512
 #define MHBENCH_CEC2022_LANES 8

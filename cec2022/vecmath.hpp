@@ -58,7 +58,7 @@ template <class M, class V> inline V sel(M m, V a, V b) { return m ? a : b; }
 
 inline double sqrt(double x) { return std::sqrt(x); }
 inline Pack sqrt(Pack x) {
-    Pack r;
+    Pack r = x;
     for (int i = 0; i < kLanes; ++i) r[i] = std::sqrt(x[i]);
     return r;
 }
