@@ -79,6 +79,11 @@ template <class V> inline V floor(V x) {
     const V r = rint(x);
     return sel(r > x, r - 1.0, r);
 }
+// Exact operations give the same bits however they are computed: the scalar
+// path may use libm's.
+template <> inline double floor<double>(double x) { return std::floor(x); }
+template <> inline double rint<double>(double x) { return std::nearbyint(x); }
+
 // fmod(x, m) for m > 0 an integer below 2^20 and |x| < 2^50 (exact there).
 template <class V> inline V fmod_pos(V x, double m) {
     const V ax = abs(x);

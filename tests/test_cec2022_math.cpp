@@ -77,20 +77,31 @@ TEST(Cec2022Math, SpecialValues) {
     EXPECT_TRUE(std::isnan(vm::sin(kInf)));
 }
 
+// The pack versions (the scalar ones are libm's floor and nearbyint).
+double pack_floor(double x) { return vm::floor(vm::splat<vm::Pack>(x))[0]; }
+double pack_rint(double x) { return vm::rint(vm::splat<vm::Pack>(x))[0]; }
+double pack_fmod(double x) { return vm::fmod_pos(vm::splat<vm::Pack>(x), 500.0)[0]; }
+
 TEST(Cec2022Math, FloorAndFmodAreExact) {
     mh::Rng rng(3);
     for (int i = 0; i < 100000; ++i) {
         const double x = rng.uniform(-1, 1) * std::pow(10.0, i % 17);
-        EXPECT_EQ(vm::floor(x), std::floor(x)) << x;
-        EXPECT_EQ(vm::floor(x + 0.5), std::floor(x + 0.5)) << x;
+        EXPECT_EQ(pack_floor(x), std::floor(x)) << x;
+        EXPECT_EQ(pack_floor(x + 0.5), std::floor(x + 0.5)) << x;
+        EXPECT_EQ(pack_rint(x), std::nearbyint(x)) << x;
         if (std::fabs(x) < 1e14) {
+            EXPECT_EQ(pack_fmod(std::fabs(x)), std::fmod(std::fabs(x), 500.0)) << x;
             EXPECT_EQ(vm::fmod_pos(std::fabs(x), 500.0), std::fmod(std::fabs(x), 500.0)) << x;
         }
     }
-    for (double x : {0.5, -0.5, 1.5, 2.5, -2.5, 0x1p52, -0x1p52, 0x1p60, 0.49999999999999994, -0.0})
-        EXPECT_EQ(vm::floor(x), std::floor(x)) << x;
+    for (double x : {0.5, -0.5, 1.5, 2.5, -2.5, 0x1p52, -0x1p52, 0x1p51 + 0.5, -0x1p51 - 1.5, 0x1p60,
+                     0.49999999999999994, -0.0, 1e300, -kInf, kInf}) {
+        EXPECT_EQ(pack_floor(x), std::floor(x)) << x;
+        EXPECT_EQ(pack_rint(x), std::nearbyint(x)) << x;
+    }
+    EXPECT_TRUE(std::isnan(pack_floor(kNaN)));
     for (double x : {500.0, 1000.0, 999.9999999999999, 1500.0000000000002, 0.0})
-        EXPECT_EQ(vm::fmod_pos(x, 500.0), std::fmod(x, 500.0)) << x;
+        EXPECT_EQ(pack_fmod(x), std::fmod(x, 500.0)) << x;
 }
 
 TEST(Cec2022Math, PackLanesEqualScalarBitForBit) {
