@@ -103,7 +103,7 @@ template <class V> inline V rosenbrock(const V* z, int n) {  // z scaled by 2.04
 
 template <class V> inline V rastrigin(const V* z, int n) {  // z scaled by 5.12/100
     V f = splat<V>(0.0);
-    for (int i = 0; i < n; ++i) f = f + ((z[i] * z[i] - 10.0 * vm::cos((2.0 * kPi) * z[i])) + 10.0);
+    for (int i = 0; i < n; ++i) f = f + ((z[i] * z[i] - 10.0 * vm::cos_abs((2.0 * kPi) * z[i])) + 10.0);
     return f;
 }
 
@@ -176,7 +176,7 @@ template <class V> inline V ackley(const V* z, int n) {
     V s1 = splat<V>(0.0), s2 = splat<V>(0.0);
     for (int i = 0; i < n; ++i) {
         s1 = s1 + z[i] * z[i];
-        s2 = s2 + vm::cos((2.0 * kPi) * z[i]);
+        s2 = s2 + vm::cos_abs((2.0 * kPi) * z[i]);
     }
     s1 = -0.2 * vm::sqrt(s1 / static_cast<double>(n));
     s2 = s2 / static_cast<double>(n);
@@ -187,7 +187,7 @@ template <class V> inline V griewank(const V* z, int n, const double* div) {  //
     V s = splat<V>(0.0), p = splat<V>(1.0);
     for (int i = 0; i < n; ++i) {
         s = s + z[i] * z[i];
-        p = p * vm::cos(z[i] / div[i]);
+        p = p * vm::cos_abs(z[i] / div[i]);
     }
     return 1.0 + s / 4000.0 - p;
 }
@@ -214,7 +214,7 @@ template <class V> inline V grie_rosen(const V* zin, int n) {  // zin scaled by 
         const V t1 = a * a - b;
         const V t2 = a - 1.0;
         const V t = 100.0 * t1 * t1 + t2 * t2;
-        return (t * t) / 4000.0 - vm::cos(t) + 1.0;
+        return (t * t) / 4000.0 - vm::cos_abs(t) + 1.0;
     };
     V f = splat<V>(0.0);
     const V z0 = zin[0] + 1.0;

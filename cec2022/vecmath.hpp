@@ -216,6 +216,35 @@ template <class V> inline V cos(V x) {
     return from_bits<V>(as_bits(v) ^ (((q + 1) & 2) << 62));
 }
 
+// cos(x) to an absolute error below 4.4e-16, 2 ulp of 1 (not relative: near the zeros of
+// cos the relative error grows), with one polynomial: x = k pi + r, |r| <= pi/2,
+// cos x = (-1)^k (1 - s h(s)), s = r^2, h fitted on [0, (pi/2)^2]. Used where
+// cos enters a sum (Rastrigin, Ackley, Griewank-Rosenbrock) or a product
+// that is compared with 1 (Griewank).
+template <class V> inline V cos_abs(V x) {
+    constexpr double kOneOverPi = 0.3183098861837907;
+    constexpr double kP1 = 2 * 0x1.921fb54400000p+0;  // pi in three 33-bit pieces and a rest
+    constexpr double kP2 = 2 * 0x1.0b4611a600000p-34;
+    constexpr double kP3 = 2 * 0x1.3198a2e000000p-69;
+    constexpr double kP4 = 2 * 8.4784276603689e-32;
+    const V t = x * kOneOverPi + kMagic;
+    const V k = t - kMagic;
+    const auto q = as_bits(t) - as_bits(kMagic);
+    const V r = (((x - k * kP1) - k * kP2) - k * kP3) - k * kP4;
+    const V s = r * r;
+    V p = splat<V>(1.5169166967261124e-16);
+    p = p * s - 4.777404889695354e-14;
+    p = p * s + 1.147069401087498e-11;
+    p = p * s - 2.0876756238770223e-09;
+    p = p * s + 2.7557319217593045e-07;
+    p = p * s - 2.4801587301556646e-05;
+    p = p * s + 0.0013888888888888816;
+    p = p * s - 0.041666666666666664;
+    p = p * s + 0.5;
+    const V c = 1.0 - s * p;
+    return from_bits<V>(as_bits(c) ^ ((q & 1) << 63));
+}
+
 // sin(x)^2 with one polynomial: sin^2 r or cos^2 r = 1 - sin^2 r by quadrant.
 template <class V> inline V sin2(V x) {
     BitsOf<V> q;

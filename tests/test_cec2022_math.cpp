@@ -57,6 +57,18 @@ TEST(Cec2022Math, SinCosWithinTwoUlpsOrAbsolute1e16) {
     EXPECT_LE(worst_sin2, 4.0);
 }
 
+TEST(Cec2022Math, CosAbsWithinTwoUlpOfOneAbsolute) {
+    mh::Rng rng(5);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double x = rng.uniform(-1, 1) * std::pow(10.0, i % 7);
+        worst = std::fmax(worst, std::fabs(vm::cos_abs(x) - std::cos(x)));
+    }
+    EXPECT_LE(worst, 4.45e-16);  // 2 ulp of 1
+    EXPECT_EQ(vm::cos_abs(0.0), 1.0);
+    EXPECT_TRUE(std::isnan(vm::cos_abs(kInf)));
+}
+
 TEST(Cec2022Math, SpecialValues) {
     EXPECT_EQ(vm::exp(0.0), 1.0);
     EXPECT_EQ(vm::exp(-kInf), 0.0);
@@ -115,12 +127,13 @@ TEST(Cec2022Math, PackLanesEqualScalarBitForBit) {
     for (int i = 0; i < 20000; ++i) {
         vm::Pack x{};
         for (int l = 0; l < vm::kLanes; ++l) x[l] = rng.uniform(-1, 1) * std::pow(10.0, (i + l) % 7);
-        const vm::Pack s2 = vm::sin2(x);
+        const vm::Pack s2 = vm::sin2(x), ca = vm::cos_abs(x);
         const vm::Pack s = vm::sin(x), c = vm::cos(x), e = vm::exp(x), g = vm::log(vm::abs(x)), f = vm::floor(x);
         for (int l = 0; l < vm::kLanes; ++l) {
             EXPECT_EQ(std::bit_cast<std::uint64_t>(s[l]), std::bit_cast<std::uint64_t>(vm::sin(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(c[l]), std::bit_cast<std::uint64_t>(vm::cos(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(s2[l]), std::bit_cast<std::uint64_t>(vm::sin2(x[l])));
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(ca[l]), std::bit_cast<std::uint64_t>(vm::cos_abs(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(e[l]), std::bit_cast<std::uint64_t>(vm::exp(x[l])));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(g[l]), std::bit_cast<std::uint64_t>(vm::log(std::fabs(x[l]))));
             EXPECT_EQ(std::bit_cast<std::uint64_t>(f[l]), std::bit_cast<std::uint64_t>(vm::floor(x[l])));
