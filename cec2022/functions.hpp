@@ -27,11 +27,17 @@ using vm::sel;
 using vm::splat;
 
 // z = M ((x - o) * rate), with the sum over j in the official order. Rows in
-// blocks of four so that four independent sums are in flight.
+// blocks of four so that four independent sums are in flight. Returns
+// |x - o|^2 (the compositions' weights need it; unused, it is optimised away).
 template <class V>
-inline void shift_rotate(const V* x, const double* o, const double* m, double rate, int n, V* z) {
+inline V shift_rotate(const V* x, const double* o, const double* m, double rate, int n, V* z) {
     V y[kMaxDim];
-    for (int j = 0; j < n; ++j) y[j] = (x[j] - o[j]) * rate;
+    V d2 = splat<V>(0.0);
+    for (int j = 0; j < n; ++j) {
+        const V t = x[j] - o[j];
+        d2 = d2 + t * t;
+        y[j] = t * rate;
+    }
     int i = 0;
     for (; i + 4 <= n; i += 4) {
         const double* m0 = m + i * n;
@@ -53,6 +59,7 @@ inline void shift_rotate(const V* x, const double* o, const double* m, double ra
         for (int j = 1; j < n; ++j) a = a + y[j] * mi[j];
         z[i] = a;
     }
+    return d2;
 }
 
 // z = (x - o) * rate, and optionally the squared distance |x - o|^2.
@@ -63,15 +70,6 @@ inline V shift_scale(const V* x, const double* o, double rate, int n, V* z) {
         const V t = x[j] - o[j];
         d2 = d2 + t * t;
         z[j] = t * rate;
-    }
-    return d2;
-}
-
-template <class V> inline V squared_distance(const V* x, const double* o, int n) {
-    V d2 = splat<V>(0.0);
-    for (int j = 0; j < n; ++j) {
-        const V t = x[j] - o[j];
-        d2 = d2 + t * t;
     }
     return d2;
 }
@@ -367,17 +365,13 @@ template <class V> inline V evaluate(const Instance& d, const V* x) {
         case 9: {  // cf01
             const int dd = n * n;
             V d2[5], fit[5];
-            d2[0] = squared_distance(x, o, n);
-            shift_rotate(x, o, m, 2.048 / 100.0, n, z);
+            d2[0] = shift_rotate(x, o, m, 2.048 / 100.0, n, z);
             fit[0] = 10000.0 * rosenbrock(z, n) / 1e+4;
-            d2[1] = squared_distance(x, o + n, n);
-            shift_rotate(x, o + n, m + dd, 1.0, n, z);
+            d2[1] = shift_rotate(x, o + n, m + dd, 1.0, n, z);
             fit[1] = 10000.0 * ellips(z, n, d.ellips_coef.data()) / 1e+10;
-            d2[2] = squared_distance(x, o + 2 * n, n);
-            shift_rotate(x, o + 2 * n, m + 2 * dd, 1.0, n, z);
+            d2[2] = shift_rotate(x, o + 2 * n, m + 2 * dd, 1.0, n, z);
             fit[2] = 10000.0 * bent_cigar(z, n) / 1e+30;
-            d2[3] = squared_distance(x, o + 3 * n, n);
-            shift_rotate(x, o + 3 * n, m + 3 * dd, 1.0, n, z);
+            d2[3] = shift_rotate(x, o + 3 * n, m + 3 * dd, 1.0, n, z);
             fit[3] = 10000.0 * discus(z, n) / 1e+10;
             d2[4] = shift_scale(x, o + 4 * n, 1.0, n, z);
             fit[4] = 10000.0 * ellips(z, n, d.ellips_coef.data()) / 1e+10;
@@ -388,45 +382,41 @@ template <class V> inline V evaluate(const Instance& d, const V* x) {
             V d2[3], fit[3];
             d2[0] = shift_scale(x, o, 1000.0 / 100.0, n, z);
             fit[0] = schwefel(z, n);
-            d2[1] = squared_distance(x, o + n, n);
-            shift_rotate(x, o + n, m + dd, 5.12 / 100.0, n, z);
+            d2[1] = shift_rotate(x, o + n, m + dd, 5.12 / 100.0, n, z);
             fit[1] = rastrigin(z, n);
-            d2[2] = squared_distance(x, o + 2 * n, n);
-            shift_rotate(x, o + 2 * n, m + 2 * dd, 5.0 / 100.0, n, z);
+            d2[2] = shift_rotate(x, o + 2 * n, m + 2 * dd, 5.0 / 100.0, n, z);
             fit[2] = hgbat(z, n);
             return compose(d, d2, fit, std::array<double, 3>{0, 200, 100}) + 2400.0;
         }
         case 11: {  // cf06
             const int dd = n * n;
             V d2[5], fit[5];
-            for (int k = 0; k < 5; ++k) d2[k] = squared_distance(x, o + k * n, n);
-            shift_rotate(x, o, m, 1.0, n, z);
+            d2[0] = shift_rotate(x, o, m, 1.0, n, z);
             fit[0] = 10000.0 * escaffer6(z, n) / 2e+7;
-            shift_rotate(x, o + n, m + dd, 1000.0 / 100.0, n, z);
+            d2[1] = shift_rotate(x, o + n, m + dd, 1000.0 / 100.0, n, z);
             fit[1] = schwefel(z, n);
-            shift_rotate(x, o + 2 * n, m + 2 * dd, 600.0 / 100.0, n, z);
+            d2[2] = shift_rotate(x, o + 2 * n, m + 2 * dd, 600.0 / 100.0, n, z);
             fit[2] = 1000.0 * griewank(z, n, d.griewank_div.data()) / 100.0;
-            shift_rotate(x, o + 3 * n, m + 3 * dd, 2.048 / 100.0, n, z);
+            d2[3] = shift_rotate(x, o + 3 * n, m + 3 * dd, 2.048 / 100.0, n, z);
             fit[3] = rosenbrock(z, n);
-            shift_rotate(x, o + 4 * n, m + 4 * dd, 5.12 / 100.0, n, z);
+            d2[4] = shift_rotate(x, o + 4 * n, m + 4 * dd, 5.12 / 100.0, n, z);
             fit[4] = 10000.0 * rastrigin(z, n) / 1e+3;
             return compose(d, d2, fit, std::array<double, 5>{0, 200, 300, 400, 200}) + 2600.0;
         }
         case 12: {  // cf07
             const int dd = n * n;
             V d2[6], fit[6];
-            for (int k = 0; k < 6; ++k) d2[k] = squared_distance(x, o + k * n, n);
-            shift_rotate(x, o, m, 5.0 / 100.0, n, z);
+            d2[0] = shift_rotate(x, o, m, 5.0 / 100.0, n, z);
             fit[0] = 10000.0 * hgbat(z, n) / 1000.0;
-            shift_rotate(x, o + n, m + dd, 5.12 / 100.0, n, z);
+            d2[1] = shift_rotate(x, o + n, m + dd, 5.12 / 100.0, n, z);
             fit[1] = 10000.0 * rastrigin(z, n) / 1e+3;
-            shift_rotate(x, o + 2 * n, m + 2 * dd, 1000.0 / 100.0, n, z);
+            d2[2] = shift_rotate(x, o + 2 * n, m + 2 * dd, 1000.0 / 100.0, n, z);
             fit[2] = 10000.0 * schwefel(z, n) / 4e+3;
-            shift_rotate(x, o + 3 * n, m + 3 * dd, 1.0, n, z);
+            d2[3] = shift_rotate(x, o + 3 * n, m + 3 * dd, 1.0, n, z);
             fit[3] = 10000.0 * bent_cigar(z, n) / 1e+30;
-            shift_rotate(x, o + 4 * n, m + 4 * dd, 1.0, n, z);
+            d2[4] = shift_rotate(x, o + 4 * n, m + 4 * dd, 1.0, n, z);
             fit[4] = 10000.0 * ellips(z, n, d.ellips_coef.data()) / 1e+10;
-            shift_rotate(x, o + 5 * n, m + 5 * dd, 1.0, n, z);
+            d2[5] = shift_rotate(x, o + 5 * n, m + 5 * dd, 1.0, n, z);
             fit[5] = 10000.0 * escaffer6(z, n) / 2e+7;
             return compose(d, d2, fit, std::array<double, 6>{0, 300, 500, 100, 400, 200}) + 2700.0;
         }
