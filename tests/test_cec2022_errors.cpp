@@ -77,6 +77,19 @@ TEST(Cec2022Errors, LookupOrderOptionThenEnvironment) {
     TempDir t;
     ::setenv("MHBENCH_CEC2022_DATA", t.path().c_str(), 1);
     EXPECT_EQ(mh::cec2022::resolve_data_dir(), t.path());
+    // Without the variable: ${XDG_DATA_HOME}/mhbench/cec2022.
+    ::unsetenv("MHBENCH_CEC2022_DATA");
+    const char* old_xdg = std::getenv("XDG_DATA_HOME");
+    const std::string saved_xdg = old_xdg ? old_xdg : "";
+    fs::create_directories(t.path() / "mhbench" / "cec2022");
+    ::setenv("XDG_DATA_HOME", t.path().c_str(), 1);
+    EXPECT_EQ(mh::cec2022::resolve_data_dir(), t.path() / "mhbench" / "cec2022");
+    fs::remove_all(t.path() / "mhbench");
+    const auto msg2 = message_of<std::runtime_error>([] { mh::cec2022::resolve_data_dir(); });
+    EXPECT_CONTAINS(msg2, (t.path() / "mhbench" / "cec2022").string());
+    EXPECT_CONTAINS(msg2, "the installed default");
+    if (old_xdg) ::setenv("XDG_DATA_HOME", saved_xdg.c_str(), 1);
+    else ::unsetenv("XDG_DATA_HOME");
     if (old) ::setenv("MHBENCH_CEC2022_DATA", saved.c_str(), 1);
     else ::unsetenv("MHBENCH_CEC2022_DATA");
 }
