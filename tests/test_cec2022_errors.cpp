@@ -40,8 +40,12 @@ template <class E> std::string message_of(const std::function<void()>& fn) {
 // A copy of the official data to break.
 struct DataCopy : TempDir {
     DataCopy() {
-        for (const auto& e : fs::directory_iterator(mh::test::cec2022_data_dir()))
-            fs::copy_file(e.path(), path() / e.path().filename());
+        for (const auto& e : fs::directory_iterator(mh::test::cec2022_data_dir())) {
+            const auto to = path() / e.path().filename();
+            fs::copy_file(e.path(), to);
+            // ../shared is read-only; the copies are rewritten by the tests.
+            fs::permissions(to, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::add);
+        }
     }
     std::string file(const std::string& name) const { return (path() / name).string(); }
 };
