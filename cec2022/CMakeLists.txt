@@ -1,15 +1,7 @@
 mh_object_library(mh_cec2022)
-get_target_property(_type mh_cec2022 TYPE)
-if(_type STREQUAL "INTERFACE_LIBRARY")
-  set(MH_SCOPE INTERFACE)
-else()
-  set(MH_SCOPE PUBLIC)
-endif()
-target_link_libraries(mh_cec2022 ${MH_SCOPE} mh_optimizers Eigen3::Eigen fmt::fmt)
+target_link_libraries(mh_cec2022 PUBLIC mh_optimizers Eigen3::Eigen fmt::fmt)
 # The functions are written once for one point and for a pack of points
 # (cec2022/functions.hpp); no contraction into FMA and no errno handling keep
 # both instantiations to the same IEEE operations (bit-identical results) and
 # let sqrt vectorise.
-if(NOT _type STREQUAL "INTERFACE_LIBRARY")
-  target_compile_options(mh_cec2022 PRIVATE -ffp-contract=off -fno-math-errno -Wno-psabi)
-endif()
+target_compile_options(mh_cec2022 PRIVATE -ffp-contract=off -fno-math-errno -Wno-psabi)

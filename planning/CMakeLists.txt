@@ -1,11 +1,5 @@
 mh_object_library(mh_planning)
-get_target_property(_type mh_planning TYPE)
-if(_type STREQUAL "INTERFACE_LIBRARY")
-  set(MH_SCOPE INTERFACE)
-else()
-  set(MH_SCOPE PUBLIC)
-endif()
-target_link_libraries(mh_planning ${MH_SCOPE} mh_optimizers Eigen3::Eigen fmt::fmt)
+target_link_libraries(mh_planning PUBLIC mh_optimizers Eigen3::Eigen fmt::fmt)
 # The evaluator's per-ball loops select between precomputed values; without
 # -fno-trapping-math GCC will not if-convert (and so not vectorise) them. The
 # option changes no value (it only lets the compiler assume FP exceptions do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the official CEC2022 data files where mhbench looks by default:
 # $MHBENCH_CEC2022_DATA if set, else ${XDG_DATA_HOME:-~/.local/share}/mhbench/cec2022.
-# Copies ../shared/cec2022/input_data when present, otherwise downloads the
+# Copies ${MHBENCH_SHARED:-../shared}/cec2022/input_data when present, otherwise downloads the
 # official package (CEC2022.zip of P-N-Suganthan/2022-SO-BO) and extracts
 # CEC2022/C-Code/input_data. The data is never put inside the repository.
 set -euo pipefail
@@ -13,7 +13,7 @@ if [ -f "$dest/shift_data_12.txt" ] && [ -f "$dest/M_12_D20.txt" ]; then
   exit 0
 fi
 mkdir -p "$dest"
-shared="$root/../shared/cec2022/input_data"
+shared="${MHBENCH_SHARED:-$root/../shared}/cec2022/input_data"
 if [ -d "$shared" ]; then
   cp "$shared"/*.txt "$dest"/
   echo "cec2022 data: copied from $shared to $dest"

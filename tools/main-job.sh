@@ -4,7 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-ref="$root/../shared/cec2022/reference_values.json"
+ref="${MHBENCH_SHARED:-$root/../shared}/cec2022/reference_values.json"
 if [ -f "$ref" ]; then
   build/tools/mhbench check cec2022 --reference "$ref"
 else
