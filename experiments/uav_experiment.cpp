@@ -560,6 +560,21 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     }
     UavStudy s = study;
     if (!options.paper_tables.empty()) s.paper_tables = options.paper_tables;
+    if (!options.trajectories.empty()) {
+        s.trajectories.clear();
+        if (options.trajectories == "all") {
+            s.trajectories = {"*"};
+        } else if (options.trajectories != "none") {
+            std::stringstream ss(options.trajectories);
+            std::string label;
+            while (std::getline(ss, label, ',')) {
+                const bool known = std::any_of(s.algorithms.begin(), s.algorithms.end(),
+                                               [&](const UavAlgorithm& a) { return a.label == label; });
+                if (!known) throw std::invalid_argument(fmt::format("--trajectories: '{}' is not an algorithm of the study", label));
+                s.trajectories.push_back(label);
+            }
+        }
+    }
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_uav_outputs(s, w, keep, options.out);
     json timing = {{"flights_total", sum.flights_total},

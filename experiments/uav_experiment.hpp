@@ -71,6 +71,8 @@ struct UavRunOptions {
     bool progress = true;   // a line per finished flight on stderr
     bool force = false;     // run into a directory that holds another study (its log is set aside)
     std::string paper_tables;  // overrides the study's
+    // Overrides the study's "trajectories": "all", "none" or comma-separated labels (empty: the study's).
+    std::string trajectories;
 };
 
 struct UavRunSummary {

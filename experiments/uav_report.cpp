@@ -451,6 +451,25 @@ void write_scenario(const UavStudy& study, const World& w, const std::vector<jso
                               has[a] ? std::to_string(r_opn[ci]) : "-", has[a] ? std::to_string(r_ppn[ci]) : "-",
                               has[a] ? std::to_string(r_ol[ci]) : "-", has[a] ? std::to_string(r_pl[ci]) : "-");
         }
+        // the same ratios over the REACHED UAVs only (failed flights stop early or hover)
+        md += "\nOver the REACHED UAVs only (a failed flight stops early or hovers in place, which distorts Pn and L):\n\n"
+              "| algorithm | reached | Pn/Pn_min | L/L_min |\n|---|---|---|---|\n";
+        for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
+            long long n = 0, nmin = 0;
+            double l = 0, lmin = 0;
+            int count = 0;
+            for (const auto& r : flights) {
+                if (alg_index.at(r.algorithm) != a || r.flight.status != Status::Reached) continue;
+                const MissionRow& mr = rows[a][static_cast<std::size_t>(r.flight.mission - 1)];
+                n += r.flight.steps;
+                nmin += mr.bound.n_min;
+                l += r.flight.length;
+                lmin += mr.bound.l_min;
+                ++count;
+            }
+            md += fmt::format("| {} | {} | {:.4f} | {:.4f} |\n", study.algorithms[a].label, count,
+                              nmin ? static_cast<double>(n) / static_cast<double>(nmin) : 0.0, lmin > 0 ? l / lmin : 0.0);
+        }
         md += fmt::format("\nSpearman rank correlation ours vs paper over {} algorithms: Pn_a {:.3f}, L_a {:.3f} (rank 1 = "
                           "fewest waypoints / shortest).\n",
                           common.size(), spearman(r_opn, r_ppn), spearman(r_ol, r_pl));

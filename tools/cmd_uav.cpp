@@ -12,7 +12,7 @@ namespace mh::cli {
 namespace {
 
 struct UavArgs {
-    std::string file, out, paper_tables;
+    std::string file, out, paper_tables, trajectories;
     int threads = 0;
     bool force = false, no_progress = false;
 };
@@ -26,13 +26,16 @@ void setup(CLI::App& app) {
     run->add_option("--out", a.out, "Output directory (run log flights.jsonl and the outputs)")->required();
     run->add_option("--threads", a.threads, "Parallel flights (default: OpenMP's)")->check(CLI::NonNegativeNumber);
     run->add_option("--paper-tables", a.paper_tables, "The paper's Tables 8-9 (JSON) for the comparison");
+    run->add_option("--trajectories", a.trajectories,
+                    "Override the study's trajectories: all, none or comma-separated algorithm labels");
     run->add_flag("--force", a.force, "Run into a directory that holds another study (its log is set aside)");
     run->add_flag("--no-progress", a.no_progress, "No line per finished flight on stderr");
     run->callback([] {
         const auto study = mh::uav::load_uav_study(a.file);
         const auto s = mh::uav::run_uav_study(
             study, {.out = a.out, .threads = a.threads, .progress = !a.no_progress, .force = a.force,
-                    .paper_tables = a.paper_tables});
+                    .paper_tables = a.paper_tables,
+                    .trajectories = a.trajectories});
         fmt::print("{}: {} flights ({} run, {} from the log) in {:.1f} s; outputs in {}\n", study.name, s.flights_total,
                    s.flights_run, s.flights_skipped, s.wall_seconds, a.out);
     });
