@@ -1,7 +1,7 @@
 // The UAV experiments (../shared/specs/uav.md sections 6-8): metrics with the
 // toy example of section 9.1, the straight-line bounds of 6.6, the
 // equivalence of independent and joint test-UAV runs (6.2), a reduced
-// scenario experiment, identical outputs for 1 and 2 threads, resume from a
+// scenario experiment (see also test_pscm_smoke.cpp), identical outputs for 1 and 2 threads, resume from a
 // torn run log, study-file errors, and the pursuit's pass criteria (7).
 #include <gtest/gtest.h>
 
@@ -137,62 +137,6 @@ TEST(UavExperiment, IndependentEqualsJoint) {
     // the two test UAVs fly different paths (different streams) from the same start
     EXPECT_FALSE(alone1.waypoints[1] == alone5.waypoints[1]);
     EXPECT_EQ(alone1.status, Status::Reached);
-}
-
-// A TIMEOUT flight that ended in the one-step planner's stall: its last
-// `n` steps are vertical hops of minimum length whose chosen plans carry no
-// penalty (C2..C6 = 0). Every move with a horizontal component costs more,
-// because the UAV sits at the closed end of a pocket between buildings
-// (docs/uav-planner.md, "Failures").
-bool ends_in_vertical_stall(const FlightResult& f, int n) {
-    if (f.steps < n) return false;
-    for (int k = f.steps - n; k < f.steps; ++k) {
-        const StepLog& s = f.log[static_cast<std::size_t>(k)];
-        const Vec3 d = f.waypoints[static_cast<std::size_t>(k) + 1] - f.waypoints[static_cast<std::size_t>(k)];
-        if (norm_h(d) > 1e-3 || std::abs(s.decision.l - 2.0) > 1e-6) return false;
-        if (s.terms.c2 + s.terms.c3 + s.terms.c4 + s.terms.c5 + s.terms.c6 != 0) return false;
-    }
-    return true;
-}
-
-TEST(UavExperiment, SmokeBothScenarios) {
-    // Spec 9.3-6: SiMIDCS, one UAV per mission, both scenarios. Scenario 1:
-    // all REACHED within [bound, 1.5 bound]. Scenario 2 (our generated city):
-    // no collision; the UAVs that do not reach their target are stalled in a
-    // pocket (checked), a deviation from the spec's expectation.
-    for (ScenarioId id : {ScenarioId::Field, ScenarioId::Urban}) {
-        const World w = build_world(id);
-        const auto inter = interference_agents(w);
-        PscmOptions o;
-        o.optimizer = "SiMIDCS";
-        o.base_seed = uav_base_seed("SiMIDCS", w.params.name, 0);
-        o.cost = w.params.cost;
-        int reached = 0;
-        for (int uav = 1; uav <= 4; ++uav) {
-            const FlightResult f = run_test_uav(w, inter, o, uav);
-            const Mission m = missions(id)[static_cast<std::size_t>(uav - 1)];
-            const LowerBound b = straight_line_bound(m.start, m.end, 10, 10);
-            std::printf("%s mission %d: %s, %d steps (n_min %lld), L = %.2f (L_min %.2f)\n", w.params.name.c_str(), uav,
-                        std::string(to_string(f.status)).c_str(), f.steps, b.n_min, f.length, b.l_min);
-            EXPECT_GE(f.min_uav_clearance, 0.0);
-            EXPECT_GE(f.min_terrain_clearance, 0.0);
-            if (id == ScenarioId::Field || f.status == Status::Reached) {
-                EXPECT_EQ(f.status, Status::Reached) << w.params.name << " mission " << uav << " " << f.offender;
-                EXPECT_GE(f.steps, b.n_min);
-                EXPECT_LE(f.steps, 1.5 * static_cast<double>(b.n_min));
-                EXPECT_GE(f.length, b.l_min);
-                EXPECT_LE(f.length, 1.5 * b.l_min);
-                ++reached;
-            } else {
-                EXPECT_EQ(f.status, Status::Timeout) << w.params.name << " mission " << uav << " " << f.offender;
-                EXPECT_EQ(f.steps, w.params.time_limit);
-                EXPECT_TRUE(ends_in_vertical_stall(f, 20)) << w.params.name << " mission " << uav;
-            }
-        }
-        if (id == ScenarioId::Urban) {
-            EXPECT_GE(reached, 2);
-        }
-    }
 }
 
 TEST(UavExperiment, ThreadCountsGiveIdenticalOutputs) {
