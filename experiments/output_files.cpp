@@ -1,0 +1,52 @@
+// Atomic output files (see output_files.hpp).
+#include "experiments/output_files.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace mh::analysis {
+
+std::filesystem::path temporary_path(const std::filesystem::path& target) {
+    static std::atomic<unsigned> counter{0};
+    return target.parent_path() /
+           fmt::format(".{}.tmp-{}-{}", target.filename().string(), static_cast<long>(::getpid()), counter++);
+}
+
+void write_file_atomic(const std::filesystem::path& target, std::string_view content) {
+    std::error_code ec;
+    if (target.has_parent_path()) {
+        std::filesystem::create_directories(target.parent_path(), ec);
+        if (ec) throw std::runtime_error(fmt::format("{}: cannot create the directory: {}", target.parent_path().string(), ec.message()));
+    }
+    const std::filesystem::path tmp = temporary_path(target);
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error(fmt::format("{}: cannot write the file", tmp.string()));
+        out.write(content.data(), static_cast<std::streamsize>(content.size()));
+        out.flush();
+        if (!out) {
+            std::filesystem::remove(tmp, ec);
+            throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
+        }
+    }
+    rename_into_place(tmp, target);
+}
+
+void rename_into_place(const std::filesystem::path& from, const std::filesystem::path& to) {
+    std::error_code ec;
+    std::filesystem::rename(from, to, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(from, ignored);
+        throw std::runtime_error(fmt::format("{}: cannot rename {} into place: {}", to.string(), from.string(), ec.message()));
+    }
+}
+
+}  // namespace mh::analysis
