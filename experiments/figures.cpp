@@ -89,8 +89,8 @@ std::optional<FigureFiles> convergence_figure(const Report& report, const std::s
         f.data += fmt::format("# index {}: {}\n", i, cells[i]->algorithm);
         for (std::size_t k = 0; k < c.fes.size(); ++k) f.data += fmt::format("{} {}\n", gp_number(c.fes[k]), gp_number(c.mean[k]));
         const std::size_t interval = std::max<std::size_t>(1, c.fes.size() / 10);
-        plot += fmt::format("{}{} index {} using 1:(clip($2)) with linespoints lw 2 pt {} pi {} title {} noenhanced",
-                            i > 0 ? ", \\\n     " : "", gp_quote(f.name + ".dat"), i, i % 13 + 1, interval,
+        plot += fmt::format("{}{} index {} using 1:(clip($2)) with linespoints lw 2 pt {} dt {} pi {} title {} noenhanced",
+                            i > 0 ? ", \\\n     " : "", gp_quote(f.name + ".dat"), i, i % 13 + 1, i / 8 + 1, interval,
                             gp_quote(cells[i]->algorithm));
     }
     plot += "\n";

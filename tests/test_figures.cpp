@@ -40,7 +40,7 @@ TEST(Figures, ConvergenceDataAndScript) {
     EXPECT_NE(f->data.find("# index 2: EO\n"), std::string::npos);
     EXPECT_NE(f->script.find("if (!exists(\"outbase\")) outbase = 'convergence_F1_D10'"), std::string::npos);
     EXPECT_NE(f->script.find("set logscale y"), std::string::npos);
-    EXPECT_NE(f->script.find("'convergence_F1_D10.dat' index 1 using 1:(clip($2)) with linespoints lw 2 pt 2 pi 1 "
+    EXPECT_NE(f->script.find("'convergence_F1_D10.dat' index 1 using 1:(clip($2)) with linespoints lw 2 pt 2 dt 1 pi 1 "
                              "title 'Si_MIDCS' noenhanced"), std::string::npos) << f->script;
     EXPECT_NE(f->script.find("set output outbase.'.svg'"), std::string::npos);
     // no convergence recorded on F2 x

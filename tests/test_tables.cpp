@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/report_outputs.hpp"
 #include "experiments/report_reader.hpp"
 #include "experiments/study_statistics.hpp"
 #include "experiments/tables.hpp"
@@ -178,6 +179,55 @@ TEST(Tables, FormatValue) {
     EXPECT_EQ(format_value(1.5e-9), "1.500e-09");
     EXPECT_EQ(place_name(2), "2nd");
     EXPECT_EQ(place_name(4), "");
+}
+
+TEST(ReportOutputs, WritesTablesAndStatistics) {
+    const auto dir = mh::test::fresh_test_dir("outputs");
+    const Report rep = fixture();
+    // the fixture report as DIR/report.json
+    mh::test::write_text(dir / "report.json",
+                         mh::test::make_report_json({"A", "B", "C_x"}, {"P1", "P2"},
+                                                    {fr("A", "P1", {1, 2, 3, 4, 5}), fr("A", "P2", {10, 20, 30, 40, 50}),
+                                                     fr("B", "P1", {6, 7, 8, 9, 10}), fr("B", "P2", {1, 2, 3, 4, 5}),
+                                                     fr("C_x", "P1", {11, 13, 13, 13, 15}), fr("C_x", "P2", {1.5, 2.5, 3.5, 4.5, 5.5})},
+                                                    std::string("B"), 5)
+                             .dump());
+    ReportOptions o;
+    o.figures = false;
+    o.formats = parse_formats("md,csv");
+    const ReportOutputs out = write_report_outputs(dir, o);
+    EXPECT_TRUE(std::filesystem::exists(dir / "tables" / "mean_D10.md"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "tables" / "std_D10.md"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "tables" / "results_D10.csv"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "tables" / "mean_D10.tex"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "figures"));
+    EXPECT_EQ(out.markdown, mh::test::read_text(dir / "tables" / "mean_D10.md") + "\n" +
+                                mh::test::read_text(dir / "tables" / "std_D10.md") + "\n");
+    EXPECT_EQ(mh::test::read_text(dir / "tables" / "mean_D10.md"),
+              to_markdown(build_table(rep, compute_statistics(rep, "B"), 10, TableStatistic::mean)));
+    const nlohmann::json st = nlohmann::json::parse(mh::test::read_text(dir / "statistics.json"));
+    EXPECT_EQ(st["format"], "mhbench-statistics");
+    EXPECT_EQ(st["baseline"], "B");
+    EXPECT_EQ(st["wilcoxon"].size(), 4u);
+    // --baseline A: tests B and C_x against A
+    o.baseline = "A";
+    write_report_outputs(dir, o);
+    const nlohmann::json st2 = nlohmann::json::parse(mh::test::read_text(dir / "statistics.json"));
+    EXPECT_EQ(st2["baseline"], "A");
+    EXPECT_EQ(st2["wilcoxon"][0]["algorithm"], "B");
+    EXPECT_EQ(st2["wilcoxon"][0]["sign"], "-");  // B's P1 errors are all above A's
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(ReportOutputs, Formats) {
+    EXPECT_EQ(parse_formats("tex,md,tex"), (std::vector<std::string>{"tex", "md"}));
+    try {
+        parse_formats("md,pdf");
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()), "--format: unknown format \"pdf\" (choose from md, csv, tex)");
+    }
 }
 
 }  // namespace

@@ -1,0 +1,33 @@
+// `mhbench report DIR`: reads DIR/report.json and writes DIR/tables/*,
+// DIR/statistics.json and DIR/figures/*, every file atomically.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/figures.hpp"
+
+namespace mh::analysis {
+
+struct ReportOptions {
+    std::optional<std::string> baseline;              // default: the study's reference, else its first algorithm
+    std::vector<std::string> formats{"md", "csv", "tex"};
+    bool figures = true;
+    double alpha = 0.05;
+    FigureOptions figure_options;
+};
+
+struct ReportOutputs {
+    std::string markdown;                      // the Markdown tables (mean, then std, per dimension)
+    std::vector<std::filesystem::path> files;  // everything written
+    std::string figure_message;                // from gnuplot, if anything went wrong
+};
+
+// "md,csv,tex" -> {"md", "csv", "tex"}; throws std::invalid_argument naming an unknown format.
+std::vector<std::string> parse_formats(const std::string& list);
+
+ReportOutputs write_report_outputs(const std::filesystem::path& dir, const ReportOptions& options);
+
+}  // namespace mh::analysis

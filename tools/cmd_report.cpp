@@ -1,0 +1,65 @@
+// `mhbench report DIR` (tables, statistics, figures) and
+// `mhbench compare-published DIR --table FILE` (our results against a published table).
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "experiments/published.hpp"
+#include "experiments/report_outputs.hpp"
+#include "tools/command.hpp"
+
+namespace mh::cli {
+namespace {
+
+struct ReportArgs {
+    std::string dir;
+    std::string baseline;
+    std::string formats = "md,csv,tex";
+    bool no_figures = false;
+    double alpha = 0.05;
+};
+
+struct CompareArgs {
+    std::string dir, table, map;
+    double alpha = 0.01;
+};
+
+void setup(CLI::App& app) {
+    auto ra = std::make_shared<ReportArgs>();
+    CLI::App* report = app.add_subcommand("report", "Tables, statistics and figures of a finished study (reads DIR/report.json)");
+    report->add_option("dir", ra->dir, "The study directory (holding report.json)")->required();
+    report->add_option("--baseline", ra->baseline, "Algorithm label the others are tested against (default: the study's reference)");
+    report->add_option("--format", ra->formats, "Table formats, comma-separated: md, csv, tex")->capture_default_str();
+    report->add_flag("--no-figures", ra->no_figures, "Write no figures");
+    report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    report->callback([ra] {
+        analysis::ReportOptions o;
+        if (!ra->baseline.empty()) o.baseline = ra->baseline;
+        o.formats = analysis::parse_formats(ra->formats);
+        o.figures = !ra->no_figures;
+        o.alpha = ra->alpha;
+        const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
+        fmt::print("{}", out.markdown);
+        std::fflush(stdout);
+        if (!out.figure_message.empty()) fmt::print(stderr, "mhbench: figures: {}\n", out.figure_message);
+        fmt::print(stderr, "mhbench: wrote {} files under {}\n", out.files.size(), ra->dir);
+    });
+
+    auto ca = std::make_shared<CompareArgs>();
+    CLI::App* compare = app.add_subcommand("compare-published", "Compare a study's means and standard deviations with a published table (Welch's t-test)");
+    compare->add_option("dir", ca->dir, "The study directory (holding report.json)")->required();
+    compare->add_option("--table", ca->table, "Published table (JSON: functions, mean, std, runs; optional bias, dimension)")->required();
+    compare->add_option("--alpha", ca->alpha, "Significance level: p < alpha is 'inconsistent'")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    compare->add_option("--map", ca->map, "Label mapping ours=theirs,... (default: exact label match)");
+    compare->callback([ca] {
+        const analysis::ComparisonOutputs out = analysis::write_comparison(ca->dir, ca->table, ca->map, ca->alpha);
+        fmt::print("{}", out.markdown);
+        fmt::print(stderr, "mhbench: wrote {} and {}\n", out.markdown_file.string(), out.json_file.string());
+    });
+}
+
+}  // namespace
+}  // namespace mh::cli
+
+MH_REGISTER_COMMAND(report, 40, mh::cli::setup)
