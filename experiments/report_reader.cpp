@@ -155,7 +155,9 @@ Report parse_report(const nlohmann::json& j, const std::string& source) {
 Report read_report(const std::filesystem::path& path) {
     std::filesystem::path file = path;
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) file = path / "report.json";
+    // DIR, or the report file itself; a path that does not exist is taken as DIR unless it names a .json file.
+    if (std::filesystem::is_directory(path, ec) || (!std::filesystem::exists(path, ec) && path.extension() != ".json"))
+        file = path / "report.json";
     if (!std::filesystem::exists(file, ec))
         throw std::runtime_error(fmt::format("{}: no such file (run `mhbench run` first, or give the study directory)",
                                              file.string()));

@@ -74,6 +74,17 @@ TEST(ReportReader, MissingReport) {
     }
 }
 
+TEST(ReportReader, MissingDirectory) {
+    const auto dir = mh::test::fresh_test_dir("nodir") / "absent";
+    try {
+        read_report(dir);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir / "report.json").string() + ": no such file (run `mhbench run` first, or give the study directory)");
+    }
+}
+
 TEST(ReportReader, MalformedJsonGivesLineAndColumn) {
     const std::string msg = error_of("{\n  \"format\": \"mhbench-report\",\n  \"version\": 1,,\n}", "malformed");
     // line 3 is `  "version": 1,,`: two spaces, 9 characters of key, colon, space, 1, comma (column 15); the second comma is column 16
