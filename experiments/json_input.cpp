@@ -1,6 +1,8 @@
 // Typed JSON access with file and field in error messages (see json_input.hpp).
 #include "experiments/json_input.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
