@@ -6,6 +6,7 @@
 
 #include "experiments/figures.hpp"
 #include "experiments/report_reader.hpp"
+#include "experiments/subprocess.hpp"
 #include "tests/support/report_fixture.hpp"
 
 namespace mh::analysis {
@@ -85,6 +86,30 @@ TEST(Figures, GnuplotDrawsPngAndSvg) {
     // no temporary files left behind
     for (const auto& e : std::filesystem::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(Figures, ScriptRegeneratesItsFigure) {
+    const auto gnuplot = find_program("gnuplot");
+    if (!gnuplot) GTEST_SKIP() << "gnuplot is not installed";
+    const auto dir = mh::test::fresh_test_dir("regenerate");
+    FigureOptions o;
+    o.run_gnuplot = false;
+    write_figures(fixture(), dir, o);
+    EXPECT_FALSE(std::filesystem::exists(dir / "boxplot_F1_D10.png"));
+    // what a user does: cd DIR/figures && gnuplot boxplot_F1_D10.gp
+    const ProcessResult r = run_program(*gnuplot, {"boxplot_F1_D10.gp"}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.error_output;
+    EXPECT_GT(std::filesystem::file_size(dir / "boxplot_F1_D10.png"), 1000u);
+    EXPECT_GT(std::filesystem::file_size(dir / "boxplot_F1_D10.svg"), 1000u);
+}
+
+TEST(Subprocess, ReportsExitCodeAndStandardError) {
+    const auto dir = mh::test::fresh_test_dir("subprocess");
+    const ProcessResult ok = run_program("/bin/sh", {"-c", "echo oops >&2; exit 3"}, dir);
+    EXPECT_EQ(ok.exit_code, 3);
+    EXPECT_EQ(ok.error_output, "oops\n");
+    const ProcessResult missing = run_program("/nonexistent/program", {}, dir);
+    EXPECT_NE(missing.exit_code, 0);
 }
 
 }  // namespace

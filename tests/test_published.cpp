@@ -12,6 +12,7 @@
 #include "experiments/published_table.hpp"
 #include "experiments/report_reader.hpp"
 #include "tests/support/report_fixture.hpp"
+#include "tests/support/test_problems.hpp"
 
 namespace mh::analysis {
 namespace {
@@ -60,6 +61,23 @@ std::string table_error(const std::function<void(nlohmann::json&)>& edit) {
         return e.what();
     }
     return "(no error)";
+}
+
+// The seed paper's Tables 2 and 3 as shipped in ../shared (read, never committed).
+TEST(PublishedTable, ReadsTheSeedPaperTable) {
+    const std::filesystem::path file = std::filesystem::path(mh::test::shared_dir()) / "paper" / "cec2022_10d_table2_table3.json";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " not found (set MHBENCH_SHARED)";
+    const PublishedTable t = read_published_table(file);
+    EXPECT_EQ(t.functions.size(), 12u);
+    EXPECT_EQ(t.functions.front(), "F1");
+    EXPECT_EQ(t.runs, 30);
+    EXPECT_EQ(t.dimension, std::optional<int>(10));
+    ASSERT_TRUE(t.bias.has_value());
+    EXPECT_EQ(t.bias->at(10), 2600.0);
+    EXPECT_EQ(t.mean.size(), 10u);
+    EXPECT_DOUBLE_EQ(t.mean.at("SiMIDCS").at(0), 300.45);   // Table 2, SiMIDCS, F1
+    EXPECT_DOUBLE_EQ(t.std.at("DCS").at(5), 1809.0);        // Table 3, DCS, F6: 1.809E+03
+    EXPECT_DOUBLE_EQ(t.mean_rounding, 0.0005);              // Table 2 prints 3 decimals
 }
 
 TEST(PublishedTable, ErrorsNameTheField) {
