@@ -45,10 +45,10 @@ ReportOutputs write_report_outputs(const std::filesystem::path& dir, const Repor
         for (const TableStatistic which : {TableStatistic::mean, TableStatistic::std}) {
             const TableModel t = build_table(report, st, dim, which);
             const std::string stem = fmt::format("{}_D{}", which == TableStatistic::mean ? "mean" : "std", dim);
-            const std::string md = to_markdown(t);
+            const std::string md = to_markdown(t, options.transposed);
             out.markdown += md + "\n";
             if (has("md")) put(root / "tables" / (stem + ".md"), md);
-            if (has("tex")) put(root / "tables" / (stem + ".tex"), to_latex(t));
+            if (has("tex")) put(root / "tables" / (stem + ".tex"), to_latex(t, options.transposed));
         }
         if (has("csv")) {
             put(root / "tables" / fmt::format("results_D{}.csv", dim), results_csv(report, st, dim));

@@ -15,6 +15,7 @@ struct ReportOptions {
     std::optional<std::string> baseline;              // default: the study's reference, else its first algorithm
     std::vector<std::string> formats{"md", "csv", "tex"};
     bool figures = true;
+    bool transposed = false;  // problems as rows (default: the paper's layout, algorithms as rows)
     double alpha = 0.05;
     FigureOptions figure_options;
 };

@@ -90,7 +90,7 @@ std::string caption(const TableModel& t) {
 }
 
 std::string legend(const TableModel& t) {
-    std::string s = "Best three per column: 1st bold, 2nd italic, 3rd underlined. ";
+    std::string s = "Best three per problem: 1st bold, 2nd italic, 3rd underlined. ";
     if (t.statistic == TableStatistic::mean)
         s += fmt::format("Arrows against {}: up = significantly lower errors, down = significantly higher, "
                          "approx = no significant difference (two-sided Wilcoxon rank-sum test, alpha = {}); "
@@ -102,7 +102,7 @@ std::string legend(const TableModel& t) {
 }
 
 std::string friedman_line(const TableModel& t, bool latex) {
-    if (t.friedman == nullptr) return "";
+    if (!t.friedman) return "";
     const FriedmanEntry& f = *t.friedman;
     if (!f.result) return fmt::format("Friedman test not computed: {}.", f.note);
     const auto& r = *f.result;
@@ -177,7 +177,7 @@ TableModel build_table(const Report& report, const StudyStatistics& st, int dim,
             const SignCounts* c = st.counts_for(alg, dim);
             t.sign_counts.push_back(c ? fmt::format("{}/{}/{}", c->better, c->equal, c->worse) : "");
         }
-        t.friedman = st.friedman_at(dim);
+        if (const FriedmanEntry* f = st.friedman_at(dim)) t.friedman = *f;
         if (t.friedman && t.friedman->result) {
             for (const auto& alg : t.algorithms) {
                 double rank = std::nan("");
@@ -190,75 +190,116 @@ TableModel build_table(const Report& report, const StudyStatistics& st, int dim,
     return t;
 }
 
-std::string to_markdown(const TableModel& t) {
+namespace {
+
+// A table as text cells in either orientation, before Markdown or LaTeX markup.
+struct Grid {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> body, footer;  // footer: the +/=/- and mean-rank rows (transposed)
+};
+
+struct Markup {
+    std::string (*text)(const std::string&);
+    std::string (*arrow)(const std::string&);
+    std::string first_open, first_close, second_open, second_close, third_open, third_close;
+    std::string missing, counts_label;
+};
+
+std::string marked(const TableCell& c, const Markup& m) {
+    if (!c.present) return m.missing;
+    std::string v = format_value(c.value);
+    if (c.place == 1) v = m.first_open + v + m.first_close;
+    else if (c.place == 2) v = m.second_open + v + m.second_close;
+    else if (c.place == 3) v = m.third_open + v + m.third_close;
+    return v + m.arrow(c.arrow);
+}
+
+Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
     const bool extra = t.statistic == TableStatistic::mean;
     const bool ranks = !t.mean_ranks.empty();
-    std::string s = fmt::format("**{}.**\n\n| Algorithm |", caption(t));
-    for (const auto& p : t.problems) s += fmt::format(" {} |", markdown_text(p));
-    if (extra) s += " +/=/- |";
-    if (ranks) s += " Mean rank |";
-    s += "\n|:---|";
-    for (std::size_t j = 0; j < t.problems.size(); ++j) s += "---:|";
-    if (extra) s += ":---:|";
-    if (ranks) s += "---:|";
-    s += "\n";
-    for (std::size_t i = 0; i < t.algorithms.size(); ++i) {
-        const bool is_baseline = t.algorithms[i] == t.baseline;
-        s += fmt::format("| {}{} |", markdown_text(t.algorithms[i]), is_baseline ? " (baseline)" : "");
-        for (const auto& c : t.cells[i]) {
-            if (!c.present) {
-                s += " — |";
-                continue;
-            }
-            std::string v = format_value(c.value);
-            if (c.place == 1) v = "**" + v + "**";
-            else if (c.place == 2) v = "_" + v + "_";
-            else if (c.place == 3) v = "<ins>" + v + "</ins>";
-            s += fmt::format(" {}{} |", v, markdown_arrow(c.arrow));
+    const auto alg_name = [&](std::size_t i) {
+        return m.text(t.algorithms[i]) + (t.algorithms[i] == t.baseline ? " (baseline)" : "");
+    };
+    const auto counts = [&](std::size_t i) { return t.sign_counts[i].empty() ? m.missing : t.sign_counts[i]; };
+    const auto rank = [&](std::size_t i) {
+        return std::isnan(t.mean_ranks[i]) ? m.missing : fmt::format("{:.2f}", t.mean_ranks[i]);
+    };
+    Grid g;
+    if (!transposed) {
+        g.header.push_back("Algorithm");
+        for (const auto& p : t.problems) g.header.push_back(m.text(p));
+        if (extra) g.header.push_back(m.counts_label);
+        if (ranks) g.header.push_back("Mean rank");
+        for (std::size_t i = 0; i < t.algorithms.size(); ++i) {
+            std::vector<std::string> row{alg_name(i)};
+            for (const auto& c : t.cells[i]) row.push_back(marked(c, m));
+            if (extra) row.push_back(counts(i));
+            if (ranks) row.push_back(rank(i));
+            g.body.push_back(std::move(row));
         }
-        if (extra) s += fmt::format(" {} |", t.sign_counts[i].empty() ? "—" : t.sign_counts[i]);
-        if (ranks) s += std::isnan(t.mean_ranks[i]) ? " — |" : fmt::format(" {:.2f} |", t.mean_ranks[i]);
-        s += "\n";
+        return g;
     }
+    g.header.push_back("Problem");
+    for (std::size_t i = 0; i < t.algorithms.size(); ++i) g.header.push_back(alg_name(i));
+    for (std::size_t j = 0; j < t.problems.size(); ++j) {
+        std::vector<std::string> row{m.text(t.problems[j])};
+        for (std::size_t i = 0; i < t.algorithms.size(); ++i) row.push_back(marked(t.cells[i][j], m));
+        g.body.push_back(std::move(row));
+    }
+    if (extra) {
+        std::vector<std::string> row{m.counts_label};
+        for (std::size_t i = 0; i < t.algorithms.size(); ++i) row.push_back(counts(i));
+        g.footer.push_back(std::move(row));
+    }
+    if (ranks) {
+        std::vector<std::string> row{"Mean rank"};
+        for (std::size_t i = 0; i < t.algorithms.size(); ++i) row.push_back(rank(i));
+        g.footer.push_back(std::move(row));
+    }
+    return g;
+}
+
+}  // namespace
+
+std::string to_markdown(const TableModel& t, bool transposed) {
+    const Markup m{markdown_text, markdown_arrow, "**", "**", "_", "_", "<ins>", "</ins>", "—", "+/=/-"};
+    const Grid g = make_grid(t, transposed, m);
+    const auto line = [](const std::vector<std::string>& cells) {
+        std::string s = "|";
+        for (const auto& c : cells) s += " " + c + " |";
+        return s + "\n";
+    };
+    std::string s = fmt::format("**{}.**\n\n", caption(t)) + line(g.header) + "|:---|";
+    for (std::size_t j = 1; j < g.header.size(); ++j) s += "---:|";
+    s += "\n";
+    for (const auto& row : g.body) s += line(row);
+    for (const auto& row : g.footer) s += line(row);
     s += "\n" + legend(t) + "\n";
     if (const std::string f = friedman_line(t, false); !f.empty()) s += "\n" + f + "\n";
     return s;
 }
 
-std::string to_latex(const TableModel& t) {
-    const bool extra = t.statistic == TableStatistic::mean;
-    const bool ranks = !t.mean_ranks.empty();
-    const std::size_t columns = 1 + t.problems.size() + (extra ? 1 : 0) + (ranks ? 1 : 0);
+std::string to_latex(const TableModel& t, bool transposed) {
+    const Markup m{latex_text, latex_arrow, "\\textbf{", "}", "\\textit{", "}", "\\underline{", "}", "--", "$+/=/-$"};
+    const Grid g = make_grid(t, transposed, m);
+    const auto line = [](const std::vector<std::string>& cells) {
+        std::string s;
+        for (std::size_t j = 0; j < cells.size(); ++j) s += (j ? " & " : "") + cells[j];
+        return s + " \\\\\n";
+    };
     std::string s = "% Generated by mhbench report. Needs no package beyond LaTeX itself.\n";
     s += "\\begin{table}[htbp]\n\\centering\n\\scriptsize\n";
     s += fmt::format("\\caption{{{}. {}}}\n", latex_text(caption(t)), latex_text(legend(t)));
-    s += "\\begin{tabular}{l" + std::string(t.problems.size(), 'r') + (extra ? "c" : "") + (ranks ? "r" : "") + "}\n\\hline\n";
-    s += "Algorithm";
-    for (const auto& p : t.problems) s += " & " + latex_text(p);
-    if (extra) s += " & $+/=/-$";
-    if (ranks) s += " & Mean rank";
-    s += " \\\\\n\\hline\n";
-    for (std::size_t i = 0; i < t.algorithms.size(); ++i) {
-        s += latex_text(t.algorithms[i]);
-        if (t.algorithms[i] == t.baseline) s += " (baseline)";
-        for (const auto& c : t.cells[i]) {
-            if (!c.present) {
-                s += " & --";
-                continue;
-            }
-            std::string v = format_value(c.value);
-            if (c.place == 1) v = "\\textbf{" + v + "}";
-            else if (c.place == 2) v = "\\textit{" + v + "}";
-            else if (c.place == 3) v = "\\underline{" + v + "}";
-            s += " & " + v + latex_arrow(c.arrow);
-        }
-        if (extra) s += " & " + (t.sign_counts[i].empty() ? std::string("--") : t.sign_counts[i]);
-        if (ranks) s += std::isnan(t.mean_ranks[i]) ? std::string(" & --") : fmt::format(" & {:.2f}", t.mean_ranks[i]);
-        s += " \\\\\n";
-    }
+    s += "\\begin{tabular}{l" + std::string(g.header.size() - 1, 'r') + "}\n\\hline\n";
+    s += line(g.header) + "\\hline\n";
+    for (const auto& row : g.body) s += line(row);
     s += "\\hline\n";
+    if (!g.footer.empty()) {
+        for (const auto& row : g.footer) s += line(row);
+        s += "\\hline\n";
+    }
     if (const std::string f = friedman_line(t, true); !f.empty())
-        s += fmt::format("\\multicolumn{{{}}}{{l}}{{{}}} \\\\\n\\hline\n", columns, f);
+        s += fmt::format("\\multicolumn{{{}}}{{l}}{{{}}} \\\\\n\\hline\n", g.header.size(), f);
     s += "\\end{tabular}\n\\end{table}\n";
     return s;
 }

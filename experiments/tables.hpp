@@ -5,6 +5,7 @@
 // Rendered as Markdown, LaTeX and CSV. Conventions: docs/statistics.md.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,7 @@ struct TableModel {
     // Mean table only: "+/=/-" per algorithm ("" for the baseline) and the Friedman mean ranks.
     std::vector<std::string> sign_counts;
     std::vector<double> mean_ranks;  // empty when the Friedman test was not possible
-    const FriedmanEntry* friedman = nullptr;
+    std::optional<FriedmanEntry> friedman;  // a copy: the model outlives the statistics it came from
 };
 
 // Mean table arrows: the Wilcoxon sign of the algorithm against the baseline
@@ -43,8 +44,11 @@ struct TableModel {
 // compared with the baseline's (up = smaller), as in the paper's Table 3.
 TableModel build_table(const Report& report, const StudyStatistics& stats, int dim, TableStatistic which);
 
-std::string to_markdown(const TableModel& t);
-std::string to_latex(const TableModel& t);
+// transposed = false: the paper's layout (algorithms as rows, +/=/- and mean
+// rank as the last columns); true: problems as rows, +/=/- and mean rank as
+// the last rows.
+std::string to_markdown(const TableModel& t, bool transposed = false);
+std::string to_latex(const TableModel& t, bool transposed = false);
 // Long form, one line per (algorithm, problem) of `dim`: n, mean, std, median,
 // mean_place and std_place (1st/2nd/3rd or empty), the Wilcoxon p and sign.
 std::string results_csv(const Report& report, const StudyStatistics& stats, int dim);

@@ -157,8 +157,21 @@ TEST(Tables, Latex) {
     EXPECT_NE(tex.find("A & \\textbf{3.000e+00}$\\uparrow$ & \\underline{3.000e+01}$\\downarrow$ & 1/0/1 & 2.00 \\\\"),
               std::string::npos) << tex;
     EXPECT_NE(tex.find("C\\_x & \\underline{1.300e+01}$\\downarrow$ & \\textit{3.500e+00}$\\approx$"), std::string::npos) << tex;
-    EXPECT_NE(tex.find("\\begin{tabular}{lrrcr}"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\begin{tabular}{lrrrr}"), std::string::npos) << tex;
     EXPECT_NE(tex.find("\\end{table}"), std::string::npos);
+}
+
+TEST(Tables, Transposed) {
+    const Report rep = fixture();
+    const TableModel t = build_table(rep, compute_statistics(rep, "B"), 10, TableStatistic::mean);
+    const std::string md = to_markdown(t, true);
+    EXPECT_NE(md.find("| Problem | A | B (baseline) | C\\_x |\n|:---|---:|---:|---:|\n"), std::string::npos) << md;
+    EXPECT_NE(md.find("| P1 | **3.000e+00**↑ | _8.000e+00_ | <ins>1.300e+01</ins>↓ |\n"), std::string::npos) << md;
+    EXPECT_NE(md.find("| +/=/- | 1/0/1 | — | 0/1/1 |\n| Mean rank | 2.00 | 1.50 | 2.50 |\n"), std::string::npos) << md;
+    const std::string tex = to_latex(t, true);
+    EXPECT_NE(tex.find("$+/=/-$ & 1/0/1 & -- & 0/1/1 \\\\\nMean rank & 2.00 & 1.50 & 2.50 \\\\\n\\hline\n"), std::string::npos)
+        << tex;
+    EXPECT_NE(tex.find("\\multicolumn{4}{l}{Friedman"), std::string::npos) << tex;
 }
 
 TEST(Tables, Csv) {
