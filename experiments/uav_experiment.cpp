@@ -190,6 +190,24 @@ UavStudy load_uav_study(const std::filesystem::path& file) {
     return uav_study_from_json(j, file.string());
 }
 
+bool is_uav_study_file(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) return false;
+    try {
+        return is_uav_study(json::parse(in));
+    } catch (const json::exception&) {
+        return false;
+    }
+}
+
+UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRunOptions& options) {
+    const UavStudy study = load_uav_study(file);
+    const UavRunSummary s = run_uav_study(study, options);
+    std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(), s.flights_total,
+                s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
+    return s;
+}
+
 std::uint64_t uav_base_seed(const std::string& algorithm, const std::string& scenario, int run_index) {
     return fnv1a64(fmt::format("{}/{}/{}", algorithm, scenario, run_index));
 }
@@ -582,7 +600,9 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                    {"flights_skipped", sum.flights_skipped},
                    {"threads", options.threads > 0 ? options.threads : omp_get_max_threads()},
                    {"wall_seconds", sum.wall_seconds}};
-    write_file_atomic(options.out / "timing.json", timing.dump(2) + "\n");
+    // A rerun that flew nothing (outputs rebuilt from the log) keeps the timing of the run that flew.
+    if (sum.flights_run > 0 || !fs::exists(options.out / "timing.json"))
+        write_file_atomic(options.out / "timing.json", timing.dump(2) + "\n");
     return sum;
 }
 

@@ -85,6 +85,14 @@ struct UavRunSummary {
 // Runs (or resumes) the study into options.out and writes every output.
 UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options);
 
+// For a generic `mhbench run FILE` to dispatch on the study kind: true if
+// FILE is a JSON object whose "kind" starts with "uav-" (false for anything
+// else, unreadable or invalid files included, so the caller's own loader
+// reports those).
+bool is_uav_study_file(const std::filesystem::path& file);
+// load_uav_study(file), run_uav_study, and a one-line summary on stdout.
+UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRunOptions& options);
+
 // --- metrics (section 6.4, 6.6), exposed for tests ---
 
 struct PathMetrics {

@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <string>
 
-#include <fmt/format.h>
-
 #include "experiments/uav_experiment.hpp"
 #include "tools/command.hpp"
 
@@ -31,13 +29,9 @@ void setup(CLI::App& app) {
     run->add_flag("--force", a.force, "Run into a directory that holds another study (its log is set aside)");
     run->add_flag("--no-progress", a.no_progress, "No line per finished flight on stderr");
     run->callback([] {
-        const auto study = mh::uav::load_uav_study(a.file);
-        const auto s = mh::uav::run_uav_study(
-            study, {.out = a.out, .threads = a.threads, .progress = !a.no_progress, .force = a.force,
-                    .paper_tables = a.paper_tables,
-                    .trajectories = a.trajectories});
-        fmt::print("{}: {} flights ({} run, {} from the log) in {:.1f} s; outputs in {}\n", study.name, s.flights_total,
-                   s.flights_run, s.flights_skipped, s.wall_seconds, a.out);
+        mh::uav::run_uav_study_file(a.file, {.out = a.out, .threads = a.threads, .progress = !a.no_progress,
+                                             .force = a.force, .paper_tables = a.paper_tables,
+                                             .trajectories = a.trajectories});
     });
 }
 
