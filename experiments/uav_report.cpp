@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -188,6 +189,9 @@ std::optional<json> paper_tables(const UavStudy& s, ScenarioId id) {
     if (s.paper_tables.empty()) return std::nullopt;
     std::vector<std::filesystem::path> tries = {s.paper_tables};
     if (!s.source.empty()) tries.push_back(std::filesystem::path(s.source).parent_path() / s.paper_tables);
+    // MHBENCH_SHARED (the ../shared directory elsewhere) with the file's name under paper/
+    if (const char* shared = std::getenv("MHBENCH_SHARED"))
+        tries.push_back(std::filesystem::path(shared) / "paper" / std::filesystem::path(s.paper_tables).filename());
     for (const auto& f : tries) {
         std::ifstream in(f);
         if (!in) continue;
