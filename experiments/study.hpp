@@ -1,0 +1,88 @@
+// A study: which algorithms (with parameters) run on which problems, how
+// often, with which budget and seed. Read from a JSON file under experiments/
+// (see docs/studies.md) or built from command-line flags, then normalised
+// (every function and dimension spelled out, checkpoints resolved) and
+// validated before any run starts.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/problems.hpp"
+
+namespace mh {
+
+struct StudyAlgorithm {
+    std::string label;                          // unique in the study; defaults to the name
+    std::string name;                           // the registered optimizer
+    std::map<std::string, std::string> params;  // overrides of the defaults, as text
+};
+
+struct StudyProblem {
+    std::string label;  // unique in the study; defaults to the function name
+    std::string id;     // "suite:function"
+    std::vector<int> dims;  // ascending, unique
+    std::optional<std::pair<double, double>> bounds;
+};
+
+struct Study {
+    std::string name;
+    std::string description;
+    std::vector<StudyAlgorithm> algorithms;
+    std::vector<StudyProblem> problems;  // one per function, in study order
+    int runs = 0;
+    long long max_fes = 0;
+    int population = 0;
+    std::uint64_t seed = 0;
+    std::vector<long long> checkpoints;  // resolved: default_checkpoints(max_fes) if not given
+    bool record_improvements = false;
+    std::string reference;  // an algorithm label; defaults to the first algorithm
+};
+
+// One run of a study: indices into the study's lists, plus its seed.
+struct Task {
+    int algorithm = 0;  // index into Study::algorithms
+    int problem = 0;    // index into Study::problems
+    int dim = 0;
+    int run = 0;
+    std::uint64_t seed = 0;
+};
+
+// Parses a study file's text. `source` (the file name) prefixes every error
+// message, which names the line and the field: "FILE:LINE: field
+// 'problems[0].dims': ...". Throws std::invalid_argument. The result is
+// normalised but not validated against the registries' contents beyond the
+// names of suites and functions; call validate_study() for the rest.
+Study parse_study(const std::string& text, const std::string& source);
+Study load_study(const std::filesystem::path& file);
+
+// The normalised study as JSON (the "study" block of report.json and DIR/study.json).
+nlohmann::json study_to_json(const Study& study);
+// The inverse of study_to_json (for DIR/study.json); throws std::invalid_argument.
+Study study_from_json(const nlohmann::json& j, const std::string& source);
+
+// Checks everything a run needs before any run starts: every algorithm is
+// registered, its parameter overrides are valid, population >= its
+// min_population, every problem can be created at every dimension (each is
+// created once), the reference names an algorithm label. Throws
+// std::invalid_argument naming the algorithm or problem.
+void validate_study(const Study& study, const ProblemOptions& options);
+
+// The tasks in their canonical order: algorithm (study order), problem (study
+// order), dimension (ascending), run index.
+std::vector<Task> expand_tasks(const Study& study);
+
+// "algorithm/problem/dim", the string --only filters match.
+std::string task_group_key(const Study& study, const Task& task);
+
+// The options of the context of the given problem (bounds override).
+ProblemOptions problem_options(const StudyProblem& problem, const ProblemOptions& base);
+
+}  // namespace mh

@@ -1,0 +1,139 @@
+// `mhbench run` and `mhbench merge`: thin wrappers over experiments/runner.hpp.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "experiments/runner.hpp"
+#include "experiments/study.hpp"
+#include "tools/command.hpp"
+
+namespace mh::cli {
+namespace {
+
+struct RunArgs {
+    std::string study_file;
+    std::string out;
+    int threads = 0;
+    std::string shard;
+    std::string only;
+    bool force = false;
+    bool no_progress = false;
+    std::string data_dir;
+    // a quick study from flags
+    std::vector<std::string> algorithms, problems;
+    std::vector<int> dims;
+    int runs = 0;
+    long long max_fes = 0;
+    int population = 0;
+    std::string seed;
+    std::vector<double> bounds;
+    std::vector<long long> checkpoints;
+    bool record_improvements = false;
+    std::string reference, name;
+};
+
+struct MergeArgs {
+    std::vector<std::string> inputs;
+    std::string out;
+};
+
+// The flags as a study document, so it goes through the same validation as a file.
+Study study_from_flags(const RunArgs& a) {
+    using nlohmann::json;
+    json j;
+    j["name"] = a.name.empty() ? std::string("cli") : a.name;
+    j["algorithms"] = a.algorithms;
+    j["problems"] = json::array();
+    for (const auto& p : a.problems) {
+        json e = {{"dims", a.dims}};
+        if (auto colon = p.find(':'); colon != std::string::npos && p.substr(colon + 1) == "all") {
+            e["suite"] = p.substr(0, colon);
+            e["functions"] = "all";
+        } else {
+            e["id"] = p;
+        }
+        if (!a.bounds.empty()) e["bounds"] = a.bounds;
+        j["problems"].push_back(e);
+    }
+    if (a.runs) j["runs"] = a.runs;
+    if (a.max_fes) j["max_fes"] = a.max_fes;
+    if (a.population) j["population"] = a.population;
+    if (!a.seed.empty()) j["seed"] = a.seed;
+    if (!a.checkpoints.empty()) j["checkpoints"] = a.checkpoints;
+    if (a.record_improvements) j["record_improvements"] = true;
+    if (!a.reference.empty()) j["reference"] = a.reference;
+    if (a.dims.empty()) throw std::invalid_argument("a study from flags needs --dims");
+    return study_from_json(j, "command line");
+}
+
+void setup(CLI::App& app) {
+    static RunArgs r;
+    auto* run = app.add_subcommand("run", "Run a study (a JSON file, or flags), resuming what is in --out already");
+    run->add_option("study", r.study_file, "Study file (see docs/studies.md); omit to use flags, or --out's study.json");
+    run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json")->required();
+    run->add_option("--threads", r.threads, "Parallel runs (default: OpenMP's, e.g. OMP_NUM_THREADS)")->check(CLI::NonNegativeNumber);
+    run->add_option("--shard", r.shard, "Run only shard K of N (K/N, 0 <= K < N): task k goes to shard k mod N");
+    run->add_option("--only", r.only, "Only tasks whose \"algorithm/problem/dim\" matches: substrings or globs, comma-separated");
+    run->add_flag("--force", r.force, "Run into a directory that holds another study (its run log is set aside)");
+    run->add_flag("--no-progress", r.no_progress, "No progress line on stderr");
+    run->add_option("--data-dir", r.data_dir, "Problem suite data (e.g. the CEC2022 files)");
+    auto* g = run->add_option_group("quick study", "A study from flags instead of a file");
+    g->add_option("--algorithms", r.algorithms, "Registered names, comma-separated")->delimiter(',');
+    g->add_option("--problems", r.problems, "SUITE:FUNCTION or SUITE:all, comma-separated")->delimiter(',');
+    g->add_option("--dims", r.dims, "Dimensions, comma-separated")->delimiter(',');
+    g->add_option("--runs", r.runs, "Runs per algorithm, problem and dimension");
+    g->add_option("--max-fes", r.max_fes, "Evaluation budget per run");
+    g->add_option("--population", r.population, "Population size");
+    g->add_option("--seed", r.seed, "Study seed");
+    g->add_option("--bounds", r.bounds, "LO,HI: override every problem's box")->delimiter(',')->expected(2);
+    g->add_option("--checkpoints", r.checkpoints, "Convergence checkpoints (default: 1% steps and log-spaced)")->delimiter(',');
+    g->add_flag("--record-improvements", r.record_improvements, "Also record every improvement");
+    g->add_option("--reference", r.reference, "Reference algorithm label for statistics");
+    g->add_option("--name", r.name, "Study name (default: cli)");
+    run->callback([] {
+        const bool flags = !r.algorithms.empty() || !r.problems.empty();
+        if (flags && !r.study_file.empty())
+            throw std::invalid_argument("give either a study file or --algorithms/--problems, not both");
+        Study study;
+        if (!r.study_file.empty()) study = load_study(r.study_file);
+        else if (flags) study = study_from_flags(r);
+        else if (std::filesystem::exists(std::filesystem::path(r.out) / "study.json")) study = read_study_dir(r.out);
+        else throw std::invalid_argument("no study: give a study file, or --algorithms, --problems, --dims, --runs, "
+                                         "--max-fes, --population and --seed");
+        RunOptions o;
+        o.threads = r.threads;
+        if (!r.shard.empty()) o.shard = parse_shard(r.shard);
+        o.only = r.only;
+        o.force = r.force;
+        o.progress = !r.no_progress;
+        if (!r.data_dir.empty()) o.problem_options.data_dir = r.data_dir;
+        const auto s = run_study(study, r.out, o);
+        fmt::print("{}: {} runs selected, {} already done, {} run now; {}\n", study.name, s.selected, s.skipped, s.ran,
+                   s.report_written ? fmt::format("report {}", (std::filesystem::path(r.out) / "report.json").string())
+                                    : fmt::format("{} runs of the study still missing", s.missing));
+    });
+
+    static MergeArgs m;
+    auto* merge = app.add_subcommand("merge", "Combine the run logs of shard directories into one report");
+    merge->add_option("dirs", m.inputs, "Shard output directories of one study")->required();
+    merge->add_option("--out", m.out, "Output directory")->required();
+    merge->callback([] {
+        std::vector<std::filesystem::path> in(m.inputs.begin(), m.inputs.end());
+        const auto s = merge_studies(in, m.out);
+        if (!s.duplicates.empty())
+            std::fprintf(stderr, "mhbench: merge: %zu runs were recorded twice with identical results (kept once): %s\n",
+                         s.duplicates.size(), fmt::format("{}", fmt::join(s.duplicates, ", ")).c_str());
+        fmt::print("merged {} runs from {} directories into {}\n", s.records, in.size(),
+                   (std::filesystem::path(m.out) / "report.json").string());
+    });
+}
+
+}  // namespace
+}  // namespace mh::cli
+
+MH_REGISTER_COMMAND(run, 20, mh::cli::setup)
