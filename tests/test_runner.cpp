@@ -1,0 +1,372 @@
+// Executing studies: identical results for any thread count, shard split and
+// merge; resuming interrupted studies; refusing foreign directories; and the
+// mhbench binary (bad files, concurrent shard processes, merge).
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "experiments/report_writer.hpp"
+#include "experiments/runner.hpp"
+#include "experiments/seeding.hpp"
+#include "tests/study_fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* kStudy = R"({
+  "name": "runner-test",
+  "algorithms": [
+    "RandomSearch",
+    {"name": "TestHill", "label": "Hill-small", "params": {"step": 0.05}},
+    {"name": "TestHill", "label": "Hill-stop", "params": {"step": 0.05, "stop_at": 37}}
+  ],
+  "problems": [{"suite": "testsuite", "functions": ["F1", "F2"], "dims": [2, 5]}],
+  "runs": 4, "max_fes": 300, "population": 10, "seed": 42, "record_improvements": true
+})";
+constexpr std::size_t kTasks = 3 * 2 * 2 * 4;
+
+fs::path scratch(const std::string& name) {
+    const auto p = fs::temp_directory_path() / ("mh_test_runner_" + std::to_string(::getpid())) / name;
+    fs::remove_all(p);
+    return p;
+}
+
+std::string read(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+json load(const fs::path& f) { return json::parse(read(f)); }
+
+// The report without what may differ between equivalent runs: environment and timing.
+json results_only(json report) {
+    report.erase("environment");
+    for (auto& res : report["results"])
+        for (auto& run : res["runs"]) run.erase("wall_seconds");
+    return report;
+}
+
+mh::RunOptions quiet(int threads) {
+    mh::RunOptions o;
+    o.threads = threads;
+    o.progress = false;
+    o.message = [](const std::string&) {};
+    return o;
+}
+
+std::size_t lines(const fs::path& f) {
+    std::ifstream in(f);
+    std::size_t n = 0;
+    for (std::string l; std::getline(in, l);) n += !l.empty();
+    return n;
+}
+
+class Runner : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        study_ = new mh::Study(mh::parse_study(kStudy, "runner-test.json"));
+        reference_dir_ = new fs::path(scratch("reference"));
+        const auto s = mh::run_study(*study_, *reference_dir_, quiet(1));
+        ASSERT_EQ(s.ran, kTasks);
+        ASSERT_TRUE(s.report_written);
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(reference_dir_->parent_path());
+        delete study_;
+        delete reference_dir_;
+    }
+    static json reference() { return results_only(load(*reference_dir_ / "report.json")); }
+    static mh::Study* study_;
+    static fs::path* reference_dir_;
+};
+mh::Study* Runner::study_ = nullptr;
+fs::path* Runner::reference_dir_ = nullptr;
+
+TEST_F(Runner, ReportFollowsTheFormatAndTheRuns) {
+    const json r = load(*reference_dir_ / "report.json");
+    EXPECT_EQ(r["format"], "mhbench-report");
+    EXPECT_EQ(r["version"], 1);
+    EXPECT_EQ(r["study"], mh::study_to_json(*study_));
+    for (const char* k : {"mhbench_version", "git_commit", "compiler", "flags", "cpu", "host", "date", "threads"})
+        EXPECT_TRUE(r["environment"].contains(k)) << k;
+    EXPECT_EQ(r["environment"]["threads"], 1);
+    const auto& results = r["results"];
+    ASSERT_EQ(results.size(), 3u * 2u * 2u);
+    // order: algorithm, problem, dimension
+    EXPECT_EQ(results[0]["algorithm"], "RandomSearch");
+    EXPECT_EQ(results[0]["problem"], "F1");
+    EXPECT_EQ(results[0]["dim"], 2);
+    EXPECT_EQ(results[1]["dim"], 5);
+    EXPECT_EQ(results[2]["problem"], "F2");
+    EXPECT_EQ(results[4]["algorithm"], "Hill-small");
+    EXPECT_EQ(results[4]["params"], (json{{"step", "0.05"}, {"stop_at", "0"}}));
+    EXPECT_EQ(results[2]["optimum"], 100.0);
+    EXPECT_TRUE(results[0]["bounds"].is_null());
+
+    for (const auto& res : results) {
+        const bool stops = res["algorithm"] == "Hill-stop";
+        ASSERT_EQ(res["runs"].size(), 4u);
+        std::vector<double> errors;
+        for (int k = 0; k < 4; ++k) {
+            const auto& run = res["runs"][static_cast<std::size_t>(k)];
+            EXPECT_EQ(run["run"], k);
+            EXPECT_EQ(run["seed"], mh::seed_to_hex(mh::task_seed(42, res["algorithm"].get<std::string>(),
+                                                                 res["problem"].get<std::string>(), res["dim"], k)));
+            EXPECT_EQ(run["fes"], stops ? 37 : 300);
+            EXPECT_EQ(run["best_point"].size(), res["dim"].get<std::size_t>());
+            const double err = run["error"];
+            EXPECT_GE(err, 0.0);
+            EXPECT_EQ(run["best_value"].get<double>() - res["optimum"].get<double>(), err);
+            // the trace ends at the final best, also for a run that stopped early
+            EXPECT_EQ(run["trace"].back().get<double>(), err);
+            EXPECT_EQ(run["trace"].size(), study_->checkpoints.size());
+            EXPECT_EQ(run["improvements"]["error"].back().get<double>(), err);
+            errors.push_back(err);
+        }
+        const auto s = mh::summarise(errors);
+        EXPECT_EQ(res["summary"]["n"], 4);
+        EXPECT_EQ(res["summary"]["mean"].get<double>(), s.mean);
+        EXPECT_EQ(res["summary"]["std"].get<double>(), s.std);
+        EXPECT_EQ(res["summary"]["median"].get<double>(), s.median);
+        EXPECT_EQ(res["summary"]["ci95"][0].get<double>(), s.ci_low);
+        const auto& conv = res["convergence"];
+        EXPECT_EQ(conv["fes"], json(study_->checkpoints));
+        for (std::size_t k = 0; k < study_->checkpoints.size(); ++k) {
+            EXPECT_LE(conv["min"][k].get<double>(), conv["median"][k].get<double>());
+            EXPECT_LE(conv["median"][k].get<double>(), conv["max"][k].get<double>());
+            if (k > 0) {  // best-so-far: never worse later
+                EXPECT_LE(conv["max"][k].get<double>(), conv["max"][k - 1].get<double>());
+            }
+        }
+        EXPECT_EQ(conv["max"].back().get<double>(), res["summary"]["max"].get<double>());
+    }
+    // Hill climbing beats random search on a sphere with the same budget.
+    EXPECT_LT(results[4]["summary"]["mean"].get<double>(), results[0]["summary"]["mean"].get<double>());
+}
+
+TEST_F(Runner, ARunIsItsSeedAlone) {
+    // Redo one run by hand: RandomSearch in a context seeded with the task seed.
+    const json r = load(*reference_dir_ / "report.json");
+    const auto& run = r["results"][3]["runs"][2];  // RandomSearch, F2, D = 5, run 2
+    auto problem = mh::make_problem("testsuite:F2", 5);
+    auto opt = mh::Registry::instance().create("RandomSearch");
+    mh::EvalContext ctx(*problem, mh::task_seed(42, "RandomSearch", "F2", 5, 2), {.max_fes = 300, .population = 10});
+    mh::run_optimizer(*opt, ctx);
+    EXPECT_EQ(run["best_value"].get<double>(), ctx.best_value());
+    EXPECT_EQ(run["best_point"][0].get<double>(), ctx.best_point()[0]);
+}
+
+TEST_F(Runner, ThreadsAndShardsGiveIdenticalReports) {
+    const auto two = scratch("two");
+    mh::run_study(*study_, two, quiet(2));
+    EXPECT_EQ(results_only(load(two / "report.json")), reference());
+
+    std::vector<fs::path> shards;
+    for (int k = 0; k < 3; ++k) {
+        shards.push_back(scratch("shard" + std::to_string(k)));
+        auto o = quiet(2 - k % 2);
+        o.shard = {k, 3};
+        const auto s = mh::run_study(*study_, shards.back(), o);
+        EXPECT_EQ(s.ran, kTasks / 3);
+        EXPECT_FALSE(s.report_written);
+        EXPECT_FALSE(fs::exists(shards.back() / "report.json"));
+    }
+    // merged in another order
+    const auto merged = scratch("merged");
+    const auto m = mh::merge_studies({shards[2], shards[0], shards[1]}, merged);
+    EXPECT_EQ(m.records, kTasks);
+    EXPECT_TRUE(m.duplicates.empty());
+    EXPECT_EQ(results_only(load(merged / "report.json")), reference());
+    EXPECT_EQ(lines(merged / "runs.jsonl"), kTasks);
+
+    // a shard directory given twice: duplicates are found and kept once
+    const auto again = scratch("again");
+    const auto d = mh::merge_studies({shards[0], shards[1], shards[1], shards[2]}, again);
+    EXPECT_EQ(d.duplicates.size(), kTasks / 3);
+    EXPECT_EQ(results_only(load(again / "report.json")), reference());
+
+    // a shard missing: refused, naming the missing runs
+    try {
+        mh::merge_studies({shards[0], shards[2]}, scratch("partial"));
+        ADD_FAILURE() << "merged with a shard missing";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("16 of 48 runs are missing"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("RandomSearch/F1/2/1"), std::string::npos) << e.what();
+    }
+    // another study's directory: refused
+    auto other = *study_;
+    other.seed = 43;
+    const auto foreign = scratch("foreign");
+    auto o = quiet(1);
+    o.shard = {1, 3};
+    mh::run_study(other, foreign, o);
+    try {
+        mh::merge_studies({shards[0], foreign, shards[2]}, scratch("mixed"));
+        ADD_FAILURE() << "merged different studies";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("different study"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(Runner, ResumesAfterAPartialRunWithoutLosingOrRepeatingRuns) {
+    const auto dir = scratch("partial-only");
+    auto o = quiet(2);
+    o.only = "Hill-small/";
+    auto s = mh::run_study(*study_, dir, o);
+    EXPECT_EQ(s.ran, kTasks / 3);
+    EXPECT_FALSE(s.report_written);
+    EXPECT_EQ(s.missing, kTasks - kTasks / 3);
+    s = mh::run_study(*study_, dir, quiet(2));
+    EXPECT_EQ(s.skipped, kTasks / 3);
+    EXPECT_EQ(s.ran, kTasks - kTasks / 3);
+    EXPECT_TRUE(s.report_written);
+    EXPECT_EQ(lines(dir / "runs.jsonl"), kTasks);
+    EXPECT_EQ(results_only(load(dir / "report.json")), reference());
+    // once complete, another run does nothing
+    s = mh::run_study(*study_, dir, quiet(2));
+    EXPECT_EQ(s.ran, 0u);
+    EXPECT_EQ(lines(dir / "runs.jsonl"), kTasks);
+}
+
+TEST_F(Runner, ResumesAfterAKillThatToreTheLastLine) {
+    const auto dir = scratch("torn");
+    fs::create_directories(dir);
+    fs::copy_file(*reference_dir_ / "study.json", dir / "study.json");
+    // the first 19 lines and half of the 20th, as a kill during a write leaves it
+    const std::string log = read(*reference_dir_ / "runs.jsonl");
+    std::size_t pos = 0;
+    for (int k = 0; k < 19; ++k) pos = log.find('\n', pos) + 1;
+    const std::size_t half = (log.find('\n', pos) - pos) / 2;
+    { std::ofstream(dir / "runs.jsonl", std::ios::binary) << log.substr(0, pos + half); }
+
+    const auto s = mh::run_study(*study_, dir, quiet(2));
+    EXPECT_EQ(s.skipped, 19u);
+    EXPECT_EQ(s.ran, kTasks - 19);
+    EXPECT_EQ(lines(dir / "runs.jsonl"), kTasks);
+    std::set<std::string> keys;
+    for (const auto& r : mh::read_run_log(dir / "runs.jsonl").records) keys.insert(r.key());
+    EXPECT_EQ(keys.size(), kTasks);
+    EXPECT_EQ(results_only(load(dir / "report.json")), reference());
+}
+
+TEST_F(Runner, RefusesADirectoryOfAnotherStudyUnlessForced) {
+    const auto dir = scratch("refuse");
+    fs::create_directories(dir);
+    fs::copy(*reference_dir_, dir, fs::copy_options::recursive);
+    auto other = *study_;
+    other.runs = 2;
+    try {
+        mh::run_study(other, dir, quiet(1));
+        ADD_FAILURE() << "ran into another study's directory";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("holds another study"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(lines(dir / "runs.jsonl"), kTasks);  // untouched
+    auto o = quiet(1);
+    o.force = true;
+    const auto s = mh::run_study(other, dir, o);
+    EXPECT_EQ(s.ran, 3u * 2u * 2u * 2u);
+    EXPECT_EQ(lines(dir / "runs.jsonl.replaced-1"), kTasks);
+    EXPECT_EQ(load(dir / "report.json")["study"]["runs"], 2);
+}
+
+// ---- the mhbench binary ----
+
+const std::string kBinary = std::string(MHBENCH_BINARY_DIR) + "/tools/mhbench";
+
+struct Output {
+    int code;
+    std::string text;  // stdout and stderr
+};
+Output shell(const std::string& cmd) {
+    Output o{0, {}};
+    std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) o.text.append(buf, n);
+    const int status = ::pclose(p);
+    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return o;
+}
+
+const char* kBinaryStudy = R"({
+  "name": "binary-test",
+  "algorithms": [{"name": "RandomSearch", "label": "RS-a"}, {"name": "RandomSearch", "label": "RS-b"}],
+  "problems": [{"suite": "basic", "functions": "all", "dims": [2, 5]}],
+  "runs": 5, "max_fes": 500, "population": 20, "seed": 9
+})";
+
+TEST(Binary, ConcurrentShardProcessesMergeToTheUnshardedReport) {
+    if (!fs::exists(kBinary)) GTEST_SKIP() << kBinary << " not built";
+    const auto dir = scratch("binary");
+    fs::create_directories(dir);
+    { std::ofstream(dir / "study.json") << kBinaryStudy; }
+    const std::string study = (dir / "study.json").string();
+    const auto whole = shell(kBinary + " run " + study + " --threads 2 --out " + (dir / "whole").string());
+    ASSERT_EQ(whole.code, 0) << whole.text;
+    // three shard processes at once, then merge
+    std::string cmd;
+    for (int k = 0; k < 3; ++k)
+        cmd += fmt::format("({} run {} --shard {}/3 --threads 1 --out {}; echo $? > {}) & ", kBinary, study, k,
+                           (dir / fmt::format("s{}", k)).string(), (dir / fmt::format("rc{}", k)).string());
+    const auto shards = shell(cmd + "wait");
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(read(dir / fmt::format("rc{}", k)), "0\n") << shards.text;
+    const auto merged = shell(fmt::format("{} merge {}/s0 {}/s1 {}/s2 --out {}/merged", kBinary, dir.string(),
+                                          dir.string(), dir.string(), dir.string()));
+    ASSERT_EQ(merged.code, 0) << merged.text;
+    EXPECT_NE(merged.text.find("merged 60 runs from 3 directories"), std::string::npos) << merged.text;
+    const json a = results_only(load(dir / "whole" / "report.json"));
+    EXPECT_EQ(a["results"].size(), 2u * 3u * 2u);  // 2 labels x 3 functions x 2 dimensions
+    EXPECT_EQ(results_only(load(dir / "merged" / "report.json")), a);
+
+    // the same study resumed: nothing to do
+    const auto again = shell(kBinary + " run " + study + " --out " + (dir / "whole").string());
+    EXPECT_EQ(again.code, 0) << again.text;
+    EXPECT_NE(again.text.find("60 already done, 0 run now"), std::string::npos) << again.text;
+    // a different study into that directory is refused
+    const auto other = shell(kBinary + " run --algorithms RandomSearch --problems basic:sphere --dims 2 --runs 1 "
+                                       "--max-fes 10 --population 2 --seed 1 --out " + (dir / "whole").string());
+    EXPECT_EQ(other.code, 1);
+    EXPECT_NE(other.text.find("refusing"), std::string::npos) << other.text;
+    fs::remove_all(dir.parent_path());
+}
+
+TEST(Binary, BadInputFailsBeforeAnythingRuns) {
+    if (!fs::exists(kBinary)) GTEST_SKIP() << kBinary << " not built";
+    const auto dir = scratch("binary-bad");
+    fs::create_directories(dir);
+    const auto out = (dir / "out").string();
+    { std::ofstream(dir / "bad.json") << "{\n  \"algorithms\": [\"RandomSearch\"],\n  \"max_fez\": 10\n}\n"; }
+    auto o = shell(kBinary + " run " + (dir / "bad.json").string() + " --out " + out);
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(o.text.find("bad.json:3: field 'max_fez': unknown field"), std::string::npos) << o.text;
+    o = shell(kBinary + " run --algorithms RandomSerch --problems basic:sphere --dims 2 --runs 1 --max-fes 10 "
+                        "--population 2 --seed 1 --out " + out);
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(o.text.find("unknown algorithm 'RandomSerch' (registered: RandomSearch"), std::string::npos) << o.text;
+    o = shell(kBinary + " run --algorithms RandomSearch --problems basic:sphere --dims 1 --runs 1 --max-fes 10 "
+                        "--population 2 --seed 1 --shard 3/3 --out " + out);
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(o.text.find("0 <= K < N"), std::string::npos) << o.text;
+    o = shell(kBinary + " run --algorithms RandomSearch --problems basic:rosenbrock --dims 1 --runs 1 --max-fes 10 "
+                        "--population 2 --seed 1 --out " + out);
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(o.text.find("problem 'rosenbrock' (basic:rosenbrock) at D = 1"), std::string::npos) << o.text;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir.parent_path());
+}
+
+}  // namespace
