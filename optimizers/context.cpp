@@ -78,7 +78,35 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
     if (exhausted()) throw BudgetExhausted{};
     const std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(remaining()));
     problem_.evaluate_batch(xs.first(k * d), out.first(k));
-    for (std::size_t i = 0; i < k; ++i) record(xs.subspan(i * d, d), out[i]);
+    if (observers_.empty()) {
+        // The loop of record() with the next checkpoint and the options held
+        // in locals (the same bookkeeping, in the same order).
+        const auto& cps = options_.checkpoints;
+        const bool improvements = options_.record_improvements;
+        long long next_cp = next_checkpoint_ < cps.size() ? cps[next_checkpoint_] : -1;
+        long long used = used_;
+        double best = best_value_;
+        for (std::size_t i = 0; i < k; ++i) {
+            ++used;
+            const double f = out[i];
+            if (f < best) {
+                best = f;
+                best_index_ = used;
+                best_point_.assign(xs.begin() + static_cast<std::ptrdiff_t>(i * d),
+                                   xs.begin() + static_cast<std::ptrdiff_t>(i * d + d));
+                if (improvements) improvements_.push_back({used, f - optimum_});
+            }
+            if (used == next_cp) {
+                trace_.push_back({used, best - optimum_});
+                ++next_checkpoint_;
+                next_cp = next_checkpoint_ < cps.size() ? cps[next_checkpoint_] : -1;
+            }
+        }
+        used_ = used;
+        best_value_ = best;
+    } else {
+        for (std::size_t i = 0; i < k; ++i) record(xs.subspan(i * d, d), out[i]);
+    }
     std::fill(out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), std::numeric_limits<double>::infinity());
     return k;
 }

@@ -331,3 +331,22 @@ TEST(RunLog, CheckFindsMissingDuplicateConflictingAndForeignRuns) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every study file shipped under experiments/ parses and validates.
+TEST(StudyFiles, AllShippedStudiesAreValid) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(MHBENCH_SOURCE_DIR) + "/experiments")) {
+        if (e.path().extension() != ".json") continue;
+        SCOPED_TRACE(e.path().string());
+        EXPECT_NO_THROW({
+            const auto s = mh::load_study(e.path());
+            mh::validate_study(s, {});
+        });
+        ++n;
+    }
+    EXPECT_GE(n, 1);
+}
+
+}  // namespace
