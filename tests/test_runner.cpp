@@ -344,6 +344,31 @@ TEST(Binary, ConcurrentShardProcessesMergeToTheUnshardedReport) {
     fs::remove_all(dir.parent_path());
 }
 
+TEST(Binary, AStudyKilledMidwayResumesWithoutLosingOrRepeatingRuns) {
+    if (!fs::exists(kBinary)) GTEST_SKIP() << kBinary << " not built";
+    const auto dir = scratch("binary-kill");
+    fs::create_directories(dir);
+    const std::string flags = " --algorithms RandomSearch --problems basic:rastrigin,basic:sphere --dims 30 --runs 40 "
+                              "--max-fes 20000 --population 50 --seed 3 --no-progress";
+    const auto whole = shell(kBinary + " run" + flags + " --threads 2 --out " + (dir / "whole").string());
+    ASSERT_EQ(whole.code, 0) << whole.text;
+    // SIGKILL after a short while: wherever it lands, the resumed study must be the whole one
+    const auto killed = shell(fmt::format("{} run{} --threads 2 --out {} & pid=$!; sleep 0.1; kill -9 $pid; wait $pid",
+                                          kBinary, flags, (dir / "killed").string()));
+    const auto log = mh::read_run_log(dir / "killed" / "runs.jsonl");  // a missing log is empty
+    const std::size_t before = log.records.size();
+    std::printf("killed after %zu of 80 runs%s\n", before, log.torn_tail ? " (and a torn line)" : "");
+    const auto resumed = shell(kBinary + " run" + flags + " --threads 1 --out " + (dir / "killed").string());
+    ASSERT_EQ(resumed.code, 0) << resumed.text;
+    EXPECT_NE(resumed.text.find(fmt::format("{} already done", before)), std::string::npos) << resumed.text;
+    EXPECT_EQ(lines(dir / "killed" / "runs.jsonl"), 80u);
+    std::set<std::string> keys;
+    for (const auto& r : mh::read_run_log(dir / "killed" / "runs.jsonl").records) keys.insert(r.key());
+    EXPECT_EQ(keys.size(), 80u);
+    EXPECT_EQ(results_only(load(dir / "killed" / "report.json")), results_only(load(dir / "whole" / "report.json")));
+    fs::remove_all(dir.parent_path());
+}
+
 TEST(Binary, BadInputFailsBeforeAnythingRuns) {
     if (!fs::exists(kBinary)) GTEST_SKIP() << kBinary << " not built";
     const auto dir = scratch("binary-bad");
