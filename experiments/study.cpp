@@ -90,6 +90,22 @@ private:
     std::map<std::string, int> lines_;
 };
 
+// Levenshtein distance, for "did you mean" hints.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
 class Reader {
 public:
     Reader(const std::string& source, const LineMap* lines) : source_(source), lines_(lines) {}
@@ -105,8 +121,13 @@ public:
     void only_fields(const json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
         if (!obj.is_object()) fail(path, "expected an object");
         for (const auto& [key, v] : obj.items())
-            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-                fail(child(path, key), fmt::format("unknown field '{}' (allowed: {})", key, fmt::join(allowed, ", ")));
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+                std::string hint;
+                for (const auto& a : allowed)
+                    if (edit_distance(key, a) <= 2 && hint.empty()) hint = fmt::format("did you mean '{}'? ", a);
+                fail(child(path, key),
+                     fmt::format("unknown field '{}' ({}allowed: {})", key, hint, fmt::join(allowed, ", ")));
+            }
     }
     static std::string child(const std::string& path, const std::string& key) {
         return path.empty() ? key : path + "." + key;

@@ -113,11 +113,12 @@ TEST(Study, ErrorsNameFileLineAndField) {
     auto parse = [](const std::string& text) { return [text] { (void)mh::parse_study(text, "bad.json"); }; };
     // unknown field, on line 3
     expect_error(parse("{\n  \"algorithms\": [\"RandomSearch\"],\n  \"runz\": 3\n}"),
-                 {"bad.json:3:", "field 'runz'", "unknown field", "allowed: name"});
+                 {"bad.json:3:", "field 'runz'", "unknown field", "did you mean 'runs'?", "allowed: name"});
     // a mistyped field inside an algorithm
     expect_error(parse(R"({"algorithms": [{"name": "RandomSearch",
       "parms": {}}], "problems": [], "runs": 1})"),
-                 {"bad.json:2:", "algorithms[0].parms", "unknown field 'parms'"});
+                 {"bad.json:2:", "algorithms[0].parms", "unknown field 'parms'", "did you mean 'params'?"});
+    expect_error(parse(R"({"algorithms": ["RandomSearch"], "colour": 1})"), {"unknown field 'colour' (allowed: name"});
     // unknown algorithm: the registered names are listed
     expect_error(parse(R"({"algorithms": ["Nope"], "problems": [], "runs": 1})"),
                  {"bad.json:1:", "algorithms[0].name", "unknown algorithm 'Nope'", "RandomSearch", "TestHill"});
