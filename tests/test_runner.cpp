@@ -383,6 +383,10 @@ TEST(Binary, BadInputFailsBeforeAnythingRuns) {
     EXPECT_EQ(o.code, 1);
     EXPECT_NE(o.text.find("unknown algorithm 'RandomSerch' (registered: "), std::string::npos) << o.text;
     EXPECT_NE(o.text.find("RandomSearch"), std::string::npos) << o.text;
+    o = shell(kBinary + " run --algorithms RandomSearch:x=1 --problems basic:sphere --dims 2 --runs 1 --max-fes 10 "
+                        "--population 2 --seed 1 --out " + out);
+    EXPECT_EQ(o.code, 1);
+    EXPECT_NE(o.text.find("algorithm 'RandomSearch:x=1': RandomSearch: unknown parameter 'x'"), std::string::npos) << o.text;
     o = shell(kBinary + " run --algorithms RandomSearch --problems basic:sphere --dims 1 --runs 1 --max-fes 10 "
                         "--population 2 --seed 1 --shard 3/3 --out " + out);
     EXPECT_EQ(o.code, 1);

@@ -1,4 +1,5 @@
 // `mhbench run` and `mhbench merge`: thin wrappers over experiments/runner.hpp.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -47,7 +48,26 @@ Study study_from_flags(const RunArgs& a) {
     using nlohmann::json;
     json j;
     j["name"] = a.name.empty() ? std::string("cli") : a.name;
-    j["algorithms"] = a.algorithms;
+    // NAME, or NAME:key=value:key=value (a variant, labelled by the whole text)
+    j["algorithms"] = json::array();
+    for (const auto& spec : a.algorithms) {
+        const auto colon = spec.find(':');
+        if (colon == std::string::npos) {
+            j["algorithms"].push_back(spec);
+            continue;
+        }
+        json alg = {{"name", spec.substr(0, colon)}, {"label", spec}, {"params", json::object()}};
+        for (std::size_t pos = colon + 1; pos <= spec.size();) {
+            const auto next = std::min(spec.find(':', pos), spec.size());
+            const std::string kv = spec.substr(pos, next - pos);
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw std::invalid_argument(fmt::format("--algorithms '{}': expected NAME:key=value[:key=value...]", spec));
+            alg["params"][kv.substr(0, eq)] = kv.substr(eq + 1);
+            pos = next + 1;
+        }
+        j["algorithms"].push_back(alg);
+    }
     j["problems"] = json::array();
     for (const auto& p : a.problems) {
         json e = {{"dims", a.dims}};
@@ -83,7 +103,7 @@ void setup(CLI::App& app) {
     run->add_flag("--no-progress", r.no_progress, "No progress line on stderr");
     run->add_option("--data-dir", r.data_dir, "Problem suite data (e.g. the CEC2022 files)");
     auto* g = run->add_option_group("quick study", "A study from flags instead of a file");
-    g->add_option("--algorithms", r.algorithms, "Registered names, comma-separated")->delimiter(',');
+    g->add_option("--algorithms", r.algorithms, "Registered names, comma-separated; NAME:key=value:... for a variant")->delimiter(',');
     g->add_option("--problems", r.problems, "SUITE:FUNCTION or SUITE:all, comma-separated")->delimiter(',');
     g->add_option("--dims", r.dims, "Dimensions, comma-separated")->delimiter(',');
     g->add_option("--runs", r.runs, "Runs per algorithm, problem and dimension");
