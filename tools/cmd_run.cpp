@@ -24,6 +24,7 @@ struct RunArgs {
     std::string only;
     bool force = false;
     bool no_progress = false;
+    bool dry_run = false;
     std::string data_dir;
     // a quick study from flags
     std::vector<std::string> algorithms, problems;
@@ -95,12 +96,13 @@ void setup(CLI::App& app) {
     static RunArgs r;
     auto* run = app.add_subcommand("run", "Run a study (a JSON file, or flags), resuming what is in --out already");
     run->add_option("study", r.study_file, "Study file (see docs/studies.md); omit to use flags, or --out's study.json");
-    run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json")->required();
+    run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json (required unless --dry-run)");
     run->add_option("--threads", r.threads, "Parallel runs (default: OpenMP's, e.g. OMP_NUM_THREADS)")->check(CLI::NonNegativeNumber);
     run->add_option("--shard", r.shard, "Run only shard K of N (K/N, 0 <= K < N): task k goes to shard k mod N");
     run->add_option("--only", r.only, "Only tasks whose \"algorithm/problem/dim\" matches: substrings or globs, comma-separated");
     run->add_flag("--force", r.force, "Run into a directory that holds another study (its run log is set aside)");
     run->add_flag("--no-progress", r.no_progress, "No progress line on stderr");
+    run->add_flag("--dry-run", r.dry_run, "Validate the study and list the selected tasks; run nothing");
     run->add_option("--data-dir", r.data_dir, "Problem suite data (e.g. the CEC2022 files)");
     auto* g = run->add_option_group("quick study", "A study from flags instead of a file");
     g->add_option("--algorithms", r.algorithms, "Registered names, comma-separated; NAME:key=value:... for a variant")->delimiter(',');
@@ -122,9 +124,23 @@ void setup(CLI::App& app) {
         Study study;
         if (!r.study_file.empty()) study = load_study(r.study_file);
         else if (flags) study = study_from_flags(r);
-        else if (std::filesystem::exists(std::filesystem::path(r.out) / "study.json")) study = read_study_dir(r.out);
+        else if (!r.out.empty() && std::filesystem::exists(std::filesystem::path(r.out) / "study.json")) study = read_study_dir(r.out);
         else throw std::invalid_argument("no study: give a study file, or --algorithms, --problems, --dims, --runs, "
                                          "--max-fes, --population and --seed");
+        if (r.dry_run) {
+            validate_study(study, r.data_dir.empty() ? ProblemOptions{} : ProblemOptions{.data_dir = r.data_dir});
+            const auto tasks = select_tasks(study, r.shard.empty() ? Shard{} : parse_shard(r.shard), r.only);
+            std::vector<std::pair<std::string, int>> groups;  // "algorithm/problem/dim", runs selected
+            for (const auto& t : tasks) {
+                const auto key = task_group_key(study, t);
+                if (groups.empty() || groups.back().first != key) groups.emplace_back(key, 0);
+                ++groups.back().second;
+            }
+            for (const auto& [key, n] : groups) fmt::print("{}  {} runs\n", key, n);
+            fmt::print("{}: study valid; {} of {} tasks selected\n", study.name, tasks.size(), expand_tasks(study).size());
+            return;
+        }
+        if (r.out.empty()) throw std::invalid_argument("run: --out DIR is required");
         RunOptions o;
         o.threads = r.threads;
         if (!r.shard.empty()) o.shard = parse_shard(r.shard);
