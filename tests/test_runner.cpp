@@ -396,6 +396,11 @@ TEST(Binary, BadInputFailsBeforeAnythingRuns) {
     EXPECT_EQ(o.code, 1);
     EXPECT_NE(o.text.find("problem 'rosenbrock' (basic:rosenbrock) at D = 1"), std::string::npos) << o.text;
     EXPECT_FALSE(fs::exists(out));
+    // --dry-run: task k goes to shard k mod 2; 7 groups of 5 runs, odd k of those matching "sphere"
+    o = shell(kBinary + " run " + MHBENCH_SOURCE_DIR + "/experiments/smoke_basic.json --dry-run --shard 1/2 --only sphere");
+    EXPECT_EQ(o.code, 0) << o.text;
+    EXPECT_NE(o.text.find("RS/sphere/2  2 runs\nRS/sphere/10  3 runs\nRS/sphere-narrow/10  2 runs\n"
+                          "smoke_basic: study valid; 7 of 35 tasks selected"), std::string::npos) << o.text;
     fs::remove_all(dir.parent_path());
 }
 
