@@ -132,21 +132,30 @@ RunLogContents read_run_log(const std::filesystem::path& file) {
 RunLogWriter::RunLogWriter(const std::filesystem::path& file) : file_(file) {
     const auto contents = read_run_log(file);
     if (contents.torn_tail) std::filesystem::resize_file(file, contents.valid_bytes);
-    f_ = std::fopen(file.c_str(), "ab");
-    if (f_ == nullptr)
+    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0)
         throw std::runtime_error(fmt::format("cannot open {} for appending: {}", file.string(), std::strerror(errno)));
 }
 
 RunLogWriter::~RunLogWriter() {
-    if (f_ != nullptr) std::fclose(f_);
+    if (fd_ >= 0) ::close(fd_);
 }
 
 void RunLogWriter::append(const RunRecord& r) {
     const std::string line = record_to_json(r).dump() + "\n";
-    std::lock_guard lock(mutex_);
-    if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0 ||
-        ::fsync(::fileno(f_)) != 0)
-        throw std::runtime_error(fmt::format("cannot write to {}: {}", file_.string(), std::strerror(errno)));
+    {
+        std::lock_guard lock(mutex_);
+        std::size_t done = 0;
+        while (done < line.size()) {
+            const auto n = ::write(fd_, line.data() + done, line.size() - done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0)
+                throw std::runtime_error(fmt::format("cannot write to {}: {}", file_.string(), std::strerror(errno)));
+            done += static_cast<std::size_t>(n);
+        }
+    }
+    if (::fdatasync(fd_) != 0)
+        throw std::runtime_error(fmt::format("cannot sync {}: {}", file_.string(), std::strerror(errno)));
 }
 
 }  // namespace mh

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -64,12 +63,15 @@ public:
     RunLogWriter(const RunLogWriter&) = delete;
     RunLogWriter& operator=(const RunLogWriter&) = delete;
 
-    // Writes one line, flushes and fsyncs it. Throws std::runtime_error on I/O errors.
+    // Writes one line (one write() under the mutex, so lines never
+    // interleave) and then fdatasyncs the file (outside the mutex, so
+    // concurrent appends share the disk flushes). When it returns, the line is
+    // on disk. Throws std::runtime_error on I/O errors.
     void append(const RunRecord& r);
 
 private:
     std::filesystem::path file_;
-    std::FILE* f_ = nullptr;
+    int fd_ = -1;
     std::mutex mutex_;
 };
 
