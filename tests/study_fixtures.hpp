@@ -1,7 +1,7 @@
 // Test-only registrations for the study harness tests (included by one test
 // file per executable): suite "testsuite" (shifted spheres from
 // tests/support) and optimizer "TestHill" (a (1+1) hill climber with
-// parameters, min_population 2, that may stop early).
+// parameters, min_population 2, that may stop early) and "TestFail".
 #pragma once
 
 #include <algorithm>
@@ -77,6 +77,26 @@ private:
 };
 
 MH_REGISTER_OPTIMIZER(TestHill)
+
+// Fails after 5 evaluations, as a buggy optimizer might.
+class TestFail final : public Optimizer {
+public:
+    static AlgorithmInfo info() {
+        AlgorithmInfo i;
+        i.name = "TestFail";
+        i.description = "throws std::logic_error after 5 evaluations (tests only)";
+        i.reference = "none";
+        return i;
+    }
+    explicit TestFail(const Params&) {}
+    void minimise(EvalContext& ctx) override {
+        std::vector<double> x(ctx.lower().begin(), ctx.lower().end());
+        for (int k = 0; k < 5; ++k) ctx.evaluate(x);
+        throw std::logic_error("deliberate failure");
+    }
+};
+
+MH_REGISTER_OPTIMIZER(TestFail)
 
 }  // namespace
 }  // namespace mh::test

@@ -284,6 +284,24 @@ TEST_F(Runner, RefusesADirectoryOfAnotherStudyUnlessForced) {
     EXPECT_EQ(load(dir / "report.json")["study"]["runs"], 2);
 }
 
+TEST(RunnerFailure, AFailingRunStopsTheStudyAndKeepsTheFinishedRuns) {
+    const auto study = mh::parse_study(R"({"algorithms": ["RandomSearch", "TestFail"],
+        "problems": [{"id": "testsuite:F1", "dims": [2, 5]}], "runs": 3, "max_fes": 100, "population": 10, "seed": 1})",
+                                       "fail.json");
+    const auto dir = scratch("fail");
+    try {
+        mh::run_study(study, dir, quiet(1));  // one thread: the tasks in order, RandomSearch's first
+        ADD_FAILURE() << "no error from a failing optimizer";
+    } catch (const std::runtime_error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("a run failed (6 runs finished and kept in"), std::string::npos) << m;
+        EXPECT_NE(m.find("deliberate failure"), std::string::npos) << m;
+    }
+    EXPECT_EQ(lines(dir / "runs.jsonl"), 6u);
+    EXPECT_FALSE(fs::exists(dir / "report.json"));
+    fs::remove_all(dir.parent_path());
+}
+
 // ---- the mhbench binary ----
 
 const std::string kBinary = std::string(MHBENCH_BINARY_DIR) + "/tools/mhbench";
