@@ -61,6 +61,9 @@ TEST(Seeding, DerivationIsPinned) {
     EXPECT_EQ(mh::seed_from_text("18446744073709551615"), ~0ULL);
     EXPECT_THROW(mh::seed_from_text("-1"), std::invalid_argument);
     EXPECT_THROW(mh::seed_from_text("12x"), std::invalid_argument);
+    EXPECT_THROW(mh::seed_from_text(" 12"), std::invalid_argument);
+    EXPECT_THROW(mh::seed_from_text("0x"), std::invalid_argument);
+    EXPECT_THROW(mh::seed_from_text("18446744073709551616"), std::invalid_argument);  // 2^64
 }
 
 TEST(Study, ParsesAndNormalises) {
