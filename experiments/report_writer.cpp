@@ -14,10 +14,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
 #include "experiments/seeding.hpp"
+#include "experiments/statistics.hpp"
 #include "optimizers/optimizer.hpp"
 
 #ifndef MHBENCH_VERSION
@@ -65,26 +65,14 @@ SampleSummary summarise(std::span<const double> values) {
         s.mean = s.std = s.median = s.min = s.max = s.ci_low = s.ci_high = nan;
         return s;
     }
-    const double n = static_cast<double>(v.size());
-    double sum = 0;
-    for (double x : v) sum += x;
-    s.mean = sum / n;
-    double ss = 0;
-    for (double x : v) ss += (x - s.mean) * (x - s.mean);
-    s.std = v.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-    std::sort(v.begin(), v.end());
-    s.min = v.front();
-    s.max = v.back();
-    const std::size_t m = v.size() / 2;
-    s.median = v.size() % 2 == 1 ? v[m] : (v[m - 1] + v[m]) / 2;
-    if (v.size() > 1 && std::isfinite(s.std)) {
-        const boost::math::students_t t(n - 1);
-        const double half = boost::math::quantile(t, 0.975) * s.std / std::sqrt(n);
-        s.ci_low = s.mean - half;
-        s.ci_high = s.mean + half;
-    } else {
-        s.ci_low = s.ci_high = s.mean;
-    }
+    const auto t = stats::summarize(v);  // the statistics of docs/statistics.md
+    s.mean = t.mean;
+    s.std = t.std;
+    s.median = t.median;
+    s.min = t.min;
+    s.max = t.max;
+    s.ci_low = t.ci95.first;
+    s.ci_high = t.ci95.second;
     return s;
 }
 

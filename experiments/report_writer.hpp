@@ -16,7 +16,9 @@ namespace mh {
 
 // The "summary" of a sample: n, mean, sample std (n - 1; 0 for n = 1), median,
 // min, max, and the mean's 95% Student-t confidence interval (n - 1 degrees of
-// freedom; both ends equal the mean for n = 1). NaN values are left out of n.
+// freedom; both ends equal the mean for n = 1), computed by
+// mh::stats::summarize. NaN values are left out of n; with none left every
+// statistic is NaN (written as null).
 struct SampleSummary {
     std::size_t n = 0;
     double mean = 0, std = 0, median = 0, min = 0, max = 0, ci_low = 0, ci_high = 0;
