@@ -350,10 +350,17 @@ TEST(Binary, ConcurrentShardProcessesMergeToTheUnshardedReport) {
     EXPECT_EQ(a["results"].size(), 2u * 3u * 2u);  // 2 labels x 3 functions x 2 dimensions
     EXPECT_EQ(results_only(load(dir / "merged" / "report.json")), a);
 
-    // the same study resumed: nothing to do
-    const auto again = shell(kBinary + " run " + study + " --out " + (dir / "whole").string());
+    // the same study resumed (the stored one, no study given): nothing to do
+    const auto again = shell(kBinary + " run --out " + (dir / "whole").string());
     EXPECT_EQ(again.code, 0) << again.text;
-    EXPECT_NE(again.text.find("60 already done, 0 run now"), std::string::npos) << again.text;
+    EXPECT_NE(again.text.find("binary-test: 60 runs selected, 60 already done, 0 run now"), std::string::npos)
+        << again.text;
+    // a run log without its study.json is not adopted
+    fs::create_directories(dir / "orphan");
+    fs::copy_file(dir / "whole" / "runs.jsonl", dir / "orphan" / "runs.jsonl");
+    const auto orphan = shell(kBinary + " run " + study + " --out " + (dir / "orphan").string());
+    EXPECT_EQ(orphan.code, 1);
+    EXPECT_NE(orphan.text.find("it has a run log but no study.json"), std::string::npos) << orphan.text;
     // a different study into that directory is refused
     const auto other = shell(kBinary + " run --algorithms RandomSearch --problems basic:sphere --dims 2 --runs 1 "
                                        "--max-fes 10 --population 2 --seed 1 --out " + (dir / "whole").string());
