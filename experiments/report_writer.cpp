@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -85,6 +86,16 @@ RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& reco
         keys.push_back(fmt::format("{}/{}", task_group_key(study, t), t.run));
         index.emplace(keys.back(), i);
     }
+    // Every parameter's value in this build (defaults may change between versions).
+    std::vector<std::optional<std::map<std::string, std::string>>> full_params;
+    for (const auto& a : study.algorithms) {
+        full_params.emplace_back();
+        if (const auto* info = Registry::instance().find(a.name)) {
+            const Params p(info->name, info->params, a.params);
+            full_params.back().emplace();
+            for (const auto& [k, v] : p.as_text()) (*full_params.back())[k] = v;
+        }
+    }
     std::vector<const RunRecord*> found(tasks.size(), nullptr);
     RunLogCheck c;
     std::map<std::string, bool> dup_seen, conflict_seen;
@@ -103,6 +114,12 @@ RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& reco
         if (r.seed != t.seed || r.optimizer != alg.name || r.problem_id != prob.id || !trace_ok) {
             c.foreign.push_back(fmt::format("{} (seed {}, optimizer {}, problem {}: not this study's run)", key,
                                             seed_to_hex(r.seed), r.optimizer, r.problem_id));
+            continue;
+        }
+        if (const auto& want = full_params[static_cast<std::size_t>(t.algorithm)]; want && r.params != *want) {
+            c.foreign.push_back(fmt::format("{} (run with other parameter values than {} has in this build: "
+                                            "were its defaults changed?)",
+                                            key, alg.name));
             continue;
         }
         auto& slot = found[it->second];

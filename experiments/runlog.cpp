@@ -52,6 +52,7 @@ nlohmann::json record_to_json(const RunRecord& r) {
     json j;
     j["algorithm"] = r.algorithm;
     j["optimizer"] = r.optimizer;
+    j["params"] = r.params;
     j["problem"] = r.problem;
     j["problem_id"] = r.problem_id;
     j["dim"] = r.dim;
@@ -75,6 +76,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
         RunRecord r;
         r.algorithm = j.at("algorithm").get<std::string>();
         r.optimizer = j.at("optimizer").get<std::string>();
+        r.params = j.at("params").get<std::map<std::string, std::string>>();
         r.problem = j.at("problem").get<std::string>();
         r.problem_id = j.at("problem_id").get<std::string>();
         r.dim = j.at("dim").get<int>();

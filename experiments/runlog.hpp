@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@ namespace mh {
 struct RunRecord {
     std::string algorithm;  // algorithm label
     std::string optimizer;  // registered name
+    std::map<std::string, std::string> params;  // every parameter's value, as text (defaults included)
     std::string problem;    // problem label
     std::string problem_id;
     int dim = 0;

@@ -123,7 +123,9 @@ std::vector<Task> select_tasks(const Study& study, const Shard& shard, const std
 RunRecord run_task(const Study& study, const Task& task, const Problem& problem) {
     const auto& alg = study.algorithms[static_cast<std::size_t>(task.algorithm)];
     const auto& prob = study.problems[static_cast<std::size_t>(task.problem)];
-    auto opt = Registry::instance().create(alg.name, alg.params);
+    const auto& info = Registry::instance().get(alg.name);
+    const Params params(info.name, info.params, alg.params);
+    auto opt = info.make(params);
     EvalContext ctx(problem, task.seed,
                     {.max_fes = study.max_fes,
                      .population = study.population,
@@ -135,6 +137,7 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
     RunRecord r;
     r.algorithm = alg.label;
     r.optimizer = alg.name;
+    for (const auto& [k, v] : params.as_text()) r.params[k] = v;
     r.problem = prob.label;
     r.problem_id = prob.id;
     r.dim = task.dim;

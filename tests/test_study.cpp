@@ -233,6 +233,7 @@ mh::RunRecord sample_record(int run) {
     mh::RunRecord r;
     r.algorithm = "A";
     r.optimizer = "RandomSearch";
+    r.params["p"] = "0.5";
     r.problem = "F1";
     r.problem_id = "testsuite:F1";
     r.dim = 2;
@@ -265,6 +266,7 @@ TEST(RunLog, RoundTripsExactlyAndSurvivesATornTail) {
     EXPECT_EQ(c.records[1].best_point[1], 1.0 / 3.0);
     EXPECT_EQ(c.records[0].seed, 0xfedcba9876543210ULL);
     EXPECT_EQ(c.records[0].key(), "A/F1/2/0");
+    EXPECT_EQ(c.records[0].params.at("p"), "0.5");
     const auto size = fs::file_size(file);
 
     // A writer killed mid-line leaves a torn tail: ignored on reading, cut on the next append.
@@ -308,6 +310,7 @@ TEST(RunLog, CheckFindsMissingDuplicateConflictingAndForeignRuns) {
     for (int r = 0; r < 3; ++r) {
         auto rec = sample_record(r);
         rec.algorithm = "RandomSearch";
+        rec.params.clear();
         rec.seed = tasks[static_cast<std::size_t>(r)].seed;
         recs.push_back(rec);
     }
@@ -323,11 +326,14 @@ TEST(RunLog, CheckFindsMissingDuplicateConflictingAndForeignRuns) {
     foreign.seed ^= 1;
     auto other = recs[0];
     other.problem = "F2";
-    std::vector<mh::RunRecord> bad = {recs[0], recs[1], dup, conflict, recs[2], foreign, other};
+    auto params = recs[0];
+    params.params["x"] = "1";  // RandomSearch has no parameters in this build
+    std::vector<mh::RunRecord> bad = {recs[0], recs[1], dup, conflict, recs[2], foreign, other, params};
     c = mh::check_run_log(s, bad);
     EXPECT_EQ(c.duplicates, std::vector<std::string>{"RandomSearch/F1/2/1"});
     EXPECT_EQ(c.conflicts, std::vector<std::string>{"RandomSearch/F1/2/2"});
-    ASSERT_EQ(c.foreign.size(), 2u);
+    ASSERT_EQ(c.foreign.size(), 3u);
+    EXPECT_NE(c.foreign[2].find("other parameter values"), std::string::npos) << c.foreign[2];
     EXPECT_FALSE(c.complete());
     c = mh::check_run_log(s, {recs[0], recs[2]});
     EXPECT_EQ(c.missing, std::vector<std::string>{"RandomSearch/F1/2/1"});
