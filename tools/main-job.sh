@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The main job run by tools/setup.sh: the CEC2022 suite self-check against the
-# official reference values.
+# official reference values, then the embedded default study
+# (experiments/quickstart.json) with its report: tables, statistics, figures
+# in out/quickstart/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
+mhbench=build/tools/mhbench
 ref="${MHBENCH_SHARED:-$root/../shared}/cec2022/reference_values.json"
 if [ -f "$ref" ]; then
-  build/tools/mhbench check cec2022 --reference "$ref"
-else
-  build/tools/mhbench check cec2022
+  "$mhbench" check cec2022 --reference "$ref"
 fi
+"$mhbench" run experiments/quickstart.json --out out/quickstart --threads "$(nproc)"
+"$mhbench" report out/quickstart
+echo "main job: report, tables and figures in out/quickstart/"
