@@ -11,6 +11,7 @@
 
 #include "experiments/runner.hpp"
 #include "experiments/study.hpp"
+#include "experiments/uav_experiment.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -121,6 +122,19 @@ void setup(CLI::App& app) {
         const bool flags = !r.algorithms.empty() || !r.problems.empty();
         if (flags && !r.study_file.empty())
             throw std::invalid_argument("give either a study file or --algorithms/--problems, not both");
+        // UAV studies ("kind": "uav-scenario" / "uav-pursuit"): experiments/uav_experiment.hpp
+        if (!r.study_file.empty() && mh::uav::is_uav_study_file(r.study_file)) {
+            if (!r.shard.empty() || !r.only.empty())
+                throw std::invalid_argument("--shard and --only are not available for UAV studies");
+            if (r.dry_run) {
+                fmt::print("{}: UAV study valid\n", mh::uav::load_uav_study(r.study_file).name);
+                return;
+            }
+            if (r.out.empty()) throw std::invalid_argument("run: --out DIR is required");
+            mh::uav::run_uav_study_file(r.study_file, {.out = r.out, .threads = r.threads, .progress = !r.no_progress,
+                                                       .force = r.force});
+            return;
+        }
         Study study;
         if (!r.study_file.empty()) study = load_study(r.study_file);
         else if (flags) study = study_from_flags(r);
