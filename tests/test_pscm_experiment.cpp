@@ -242,6 +242,16 @@ TEST(UavExperiment, CommittedStudyFilesParse) {
         const UavStudy s = load_uav_study(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / f);
         EXPECT_FALSE(s.algorithms.empty()) << f;
     }
+    // what `mhbench run FILE` dispatches on
+    EXPECT_TRUE(is_uav_study_file(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "uav_pursuit.json"));
+    EXPECT_FALSE(is_uav_study_file(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "no_such_file.json"));
+    const fs::path other = temp_dir("other") += ".json";
+    {
+        std::ofstream out(other);
+        out << R"({"name": "cec", "algorithms": ["SiMIDCS"]})";
+    }
+    EXPECT_FALSE(is_uav_study_file(other));
+    fs::remove(other);
     const UavStudy s1 = load_uav_study(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "uav_scenario1.json");
     EXPECT_EQ(s1.algorithms.size(), 8u);
     EXPECT_EQ(s1.uavs_per_mission, 30);
