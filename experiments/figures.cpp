@@ -15,18 +15,6 @@
 namespace mh::analysis {
 namespace {
 
-// A gnuplot single-quoted string: a quote inside is doubled.
-std::string gp_quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) {
-        if (c == '\'') out += '\'';
-        out += c;
-    }
-    return out + "'";
-}
-
-std::string gp_number(double v) { return fmt::format("{:.17g}", v); }
-
 // Lines shared by both kinds of figure: the clip function and the PNG terminal.
 std::string script_head(const std::string& name, const std::string& what) {
     return fmt::format(
@@ -43,20 +31,6 @@ std::string script_head(const std::string& name, const std::string& what) {
         what, name, name, name, gp_quote(name), gp_number(kPlotErrorFloor));
 }
 
-std::string script_outputs(const std::string& plot) {
-    return "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-           "    set terminal pngcairo size 1000,650 font ',11'\n"
-           "} else {\n"
-           "    set terminal png size 1000,650\n"
-           "}\n"
-           "set output outbase.'.png'\n" +
-           plot +
-           "set terminal svg size 1000,650 dynamic font ',11'\n"
-           "set output outbase.'.svg'\n"
-           "replot\n"
-           "set output\n";
-}
-
 std::vector<const ResultRecord*> cells_of(const Report& report, const std::string& problem, int dim) {
     std::vector<const ResultRecord*> out;
     for (const auto& alg : report.study.algorithms)
@@ -65,6 +39,34 @@ std::vector<const ResultRecord*> cells_of(const Report& report, const std::strin
 }
 
 }  // namespace
+
+std::string gp_quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) {
+        if (c == '\'') out += '\'';
+        out += c;
+    }
+    return out + "'";
+}
+
+std::string gp_number(double v) { return fmt::format("{:.17g}", v); }
+
+std::string script_outputs(const std::string& plot, int width, int height, bool svg, bool repeat_plot) {
+    std::string out = fmt::format("if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {{\n"
+                                  "    set terminal pngcairo size {0},{1} font ',11'\n"
+                                  "}} else {{\n"
+                                  "    set terminal png size {0},{1}\n"
+                                  "}}\n"
+                                  "set output outbase.'.png'\n",
+                                  width, height) +
+                      plot;
+    if (svg)
+        out += fmt::format("set terminal svg size {},{} dynamic font ',11'\n"
+                           "set output outbase.'.svg'\n"
+                           "{}",
+                           width, height, repeat_plot ? plot : std::string("replot\n"));
+    return out + "set output\n";
+}
 
 std::string file_stem(const std::string& label) {
     std::string out;
@@ -161,13 +163,18 @@ std::optional<std::filesystem::path> find_program(const std::string& name) {
 }
 
 FigureResult write_figures(const Report& report, const std::filesystem::path& dir, const FigureOptions& options) {
-    FigureResult result;
     std::vector<FigureFiles> figures;
     for (int dim : report.dims())
         for (const auto& p : report.problems_at(dim)) {
             if (auto c = convergence_figure(report, p, dim)) figures.push_back(std::move(*c));
             figures.push_back(boxplot_figure(report, p, dim));
         }
+    return render_figures(figures, dir, options);
+}
+
+FigureResult render_figures(const std::vector<FigureFiles>& figures, const std::filesystem::path& dir,
+                            const FigureOptions& options) {
+    FigureResult result;
     for (const auto& f : figures) {
         write_file_atomic(dir / (f.name + ".dat"), f.data);
         write_file_atomic(dir / (f.name + ".gp"), f.script);
@@ -198,6 +205,7 @@ FigureResult write_figures(const Report& report, const std::filesystem::path& di
     std::vector<std::string> missing;
     for (std::size_t i = 0; i < figures.size(); ++i) {
         for (const char* ext : {".png", ".svg"}) {
+            if (!figures[i].svg && std::string_view(ext) == ".svg") continue;
             const std::filesystem::path tmp = dir / (temp_bases[i] + ext);
             const std::filesystem::path final_path = dir / (figures[i].name + ext);
             std::error_code ec;

@@ -36,9 +36,27 @@ FigureResult write_figures(const Report& report, const std::filesystem::path& di
 // write OUTBASE.png and OUTBASE.svg, OUTBASE defaulting to NAME.
 struct FigureFiles {
     std::string name, data, script;
+    bool svg = true;  // the script writes NAME.svg too (false: PNG only, e.g. for big heat maps)
 };
 std::optional<FigureFiles> convergence_figure(const Report& report, const std::string& problem, int dim);
 FigureFiles boxplot_figure(const Report& report, const std::string& problem, int dim);
+
+// Writes NAME.dat and NAME.gp of every figure into `dir`, then (with
+// options.run_gnuplot) runs one gnuplot process over all scripts, each writing
+// its images under a temporary `outbase` that is renamed into place. Used by
+// write_figures and by the UAV figures (experiments/uav_figures.hpp).
+FigureResult render_figures(const std::vector<FigureFiles>& figures, const std::filesystem::path& dir,
+                            const FigureOptions& options = {});
+
+// A gnuplot single-quoted string (a quote inside is doubled) and a number with 17 digits.
+std::string gp_quote(const std::string& s);
+std::string gp_number(double v);
+// The end of a figure script: `plot` (the plot commands) drawn to outbase.png
+// (pngcairo when available) and, with `svg`, replotted to outbase.svg
+// (`repeat_plot`: the commands are repeated instead of `replot`, which a
+// multiplot needs).
+std::string script_outputs(const std::string& plot, int width = 1000, int height = 650, bool svg = true,
+                           bool repeat_plot = false);
 
 // A file-name-safe version of a label: letters, digits, '.', '-' kept; others become '_'.
 std::string file_stem(const std::string& label);

@@ -1,9 +1,14 @@
 // `mhbench uav run FILE --out DIR [--threads N]`: the UAV experiments
 // (experiments/uav_experiment.hpp; docs/uav-planner.md).
+// `mhbench uav figures DIR [--out FIGDIR]`: their figures (experiments/uav_figures.hpp).
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "experiments/uav_experiment.hpp"
+#include "experiments/uav_figures.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -13,6 +18,12 @@ struct UavArgs {
     std::string file, out, paper_tables, trajectories;
     int threads = 0;
     bool force = false, no_progress = false;
+};
+
+struct FigureArgs {
+    std::string dir, out, gnuplot = "gnuplot";
+    int terrain_step = 0;
+    bool no_gnuplot = false;
 };
 
 void setup(CLI::App& app) {
@@ -32,6 +43,26 @@ void setup(CLI::App& app) {
         mh::uav::run_uav_study_file(a.file, {.out = a.out, .threads = a.threads, .progress = !a.no_progress,
                                              .force = a.force, .paper_tables = a.paper_tables,
                                              .trajectories = a.trajectories});
+    });
+
+    static FigureArgs f;
+    auto* fig = uav->add_subcommand("figures", "Figures of a UAV output directory (paper Figs. 22-31) through gnuplot");
+    fig->add_option("dir", f.dir, "Output directory of `mhbench uav run` (trajectories.csv, ...)")->required();
+    fig->add_option("--out", f.out, "Figure directory (default: DIR/figures)");
+    fig->add_option("--gnuplot", f.gnuplot, "gnuplot program (name in PATH or path)");
+    fig->add_option("--terrain-step", f.terrain_step, "Heat-map cell size in m (default 4 for Scenario 1, 5 for Scenario 2)")
+        ->check(CLI::PositiveNumber);
+    fig->add_flag("--no-gnuplot", f.no_gnuplot, "Write the .dat and .gp files only");
+    fig->callback([] {
+        const std::string out = f.out.empty() ? f.dir + "/figures" : f.out;
+        const auto r = mh::uav::write_uav_figures(
+            f.dir, out, {.plot = {.gnuplot = f.gnuplot, .run_gnuplot = !f.no_gnuplot}, .terrain_step = f.terrain_step});
+        std::printf("%s", fmt::format("{} figure scripts and {} images in {}\n", r.scripts.size(), r.images.size(), out).c_str());
+        if (!r.message.empty()) {
+            std::fprintf(stderr, "%s\n", r.message.c_str());
+            if (f.no_gnuplot == false && !r.gnuplot_found) return;
+            throw std::runtime_error(r.message);
+        }
     });
 }
 

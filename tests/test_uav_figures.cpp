@@ -1,0 +1,211 @@
+// UAV figures (experiments/uav_figures.hpp): on tiny synthetic output
+// directories, the expected files, the values in the .dat files (s_k, mission
+// colours, the terrain under a path, pursuit markers), errors naming file,
+// line and field, and gnuplot rendering when it is installed.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <fmt/format.h>
+
+#include "experiments/figures.hpp"
+#include "experiments/subprocess.hpp"
+#include "experiments/uav_figures.hpp"
+#include "planning/terrain_io.hpp"
+#include "tests/support/report_fixture.hpp"
+
+namespace mh::uav {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kHeader = "scenario,algorithm,uav_id,kind,mission,t,x,y,z,l,theta,phi,C1,C2,C3,C4,C5,C6,cost,fes_used\n";
+
+std::string row(const std::string& sc, const std::string& alg, const std::string& id, const std::string& kind, int mission, int t, double x,
+                double y, double z) {
+    return fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},,,,,,,,,,,\n", sc, alg, id, kind, mission, t, x, y, z);
+}
+
+// Scenario 1, algorithms A and B; UAV 1 flies mission 1 through its midpoint,
+// UAV 2 mission 2; interference UAV I.1; a 513 x 513 planning DGM of zeros
+// with 30 m in the cell (103, 52) under mission 1's start.
+fs::path scenario_dir(const std::string& name) {
+    const fs::path dir = mh::test::fresh_test_dir(name);
+    std::string csv = kHeader;
+    for (const std::string alg : {"A", "B"}) {
+        csv += row("scenario1", alg, "1", "planned", 1, 0, 102.6, 51.3, 100);
+        csv += row("scenario1", alg, "1", "planned", 1, 1, 205.2, 256.5, 110);  // S + (E - S) / 2
+        csv += row("scenario1", alg, "1", "planned", 1, 2, 307.8, 461.7, 100);  // E
+        csv += row("scenario1", alg, "2", "planned", 2, 0, 205.2, 51.3, 100);
+        csv += row("scenario1", alg, "2", "planned", 2, 1, 205.2 - 410.4 / 4, 51.3 + 205.2 / 4, 105);  // perpendicular: s = 0
+    }
+    csv += row("scenario1", "", "I.1", "scripted", 0, 0, 76.8, 100, 100);
+    csv += row("scenario1", "", "I.1", "scripted", 0, 1, 81.8, 100, 100);
+    mh::test::write_text(dir / "trajectories.csv", csv);
+    Dgm h(513, 513, 0.0);
+    h.at(103, 52) = 30;
+    write_dgm(h, dir / "terrain_planning.dgm");
+    return dir;
+}
+
+fs::path pursuit_dir(const std::string& name) {
+    const fs::path dir = mh::test::fresh_test_dir(name);
+    std::string csv = kHeader;
+    for (int t = 0; t <= 11; ++t) csv += row("pursuit", "X", "1", "planned", 0, t, 100 + 10 * t, 200, 100);
+    for (int t = 0; t <= 3; ++t) csv += row("pursuit", "X", "2", "planned", 0, t, 300, 100 + 5 * t, 100);
+    for (int t = 0; t <= 11; ++t) csv += row("pursuit", "X", "evader", "scripted", 0, t, 376.5, 256.5 + t, 100);
+    mh::test::write_text(dir / "trajectories.csv", csv);
+    mh::test::write_text(dir / "pursuit_min_distance.csv",
+                         "scenario,algorithm,t,min_distance\npursuit,X,0,223.606798\npursuit,X,1,200.5\npursuit,X,4,\n");
+    return dir;
+}
+
+UavFigureOptions no_gnuplot() {
+    UavFigureOptions o;
+    o.plot.run_gnuplot = false;
+    return o;
+}
+
+std::string error_of(const fs::path& dir) {
+    try {
+        write_uav_figures(dir, dir / "figures", no_gnuplot());
+    } catch (const FigureInputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(UavFigures, MissionProgressAndColours) {
+    const Mission m{1, {102.6, 51.3, 100}, {307.8, 461.7, 100}};
+    EXPECT_DOUBLE_EQ(mission_progress(m, m.start), 0.0);
+    EXPECT_DOUBLE_EQ(mission_progress(m, m.end), 1.0);
+    EXPECT_NEAR(mission_progress(m, {205.2, 256.5, 0}), 0.5, 1e-15);
+    // a horizontal offset perpendicular to the mission line does not change s_k; z never does
+    EXPECT_NEAR(mission_progress(m, {205.2 - 410.4, 256.5 + 205.2, 999}), 0.5, 1e-15);
+    EXPECT_NEAR(mission_progress(m, {102.6 + 2 * 205.2, 51.3 + 2 * 410.4, 100}), 2.0, 1e-14);
+    EXPECT_EQ(mission_colour(1), "#d62728");  // red
+    EXPECT_EQ(mission_colour(2), "#2ca02c");  // green
+    EXPECT_EQ(mission_colour(3), "#d4a900");  // yellow
+    EXPECT_EQ(mission_colour(4), "#8e44ad");  // purple
+}
+
+TEST(UavFigures, ScenarioFilesAndData) {
+    const fs::path dir = scenario_dir("scenario");
+    const fs::path out = dir / "figures";
+    const auto r = write_uav_figures(dir, out, no_gnuplot());
+    for (const std::string n : {"top_first4", "top_A", "top_B", "view3d", "altitude_cutaway", "terrain_profile_A", "terrain_profile_B"}) {
+        EXPECT_TRUE(fs::exists(out / (n + ".dat"))) << n;
+        EXPECT_TRUE(fs::exists(out / (n + ".gp"))) << n;
+    }
+    EXPECT_EQ(r.scripts.size(), 7u);
+    EXPECT_TRUE(r.images.empty());
+    EXPECT_TRUE(fs::exists(out / "terrain.dat"));
+
+    // s_k and the mission column: UAV 1 at S, the midpoint and E; UAV 2 perpendicular to its line
+    const std::string cut = mh::test::read_text(out / "altitude_cutaway.dat");
+    EXPECT_NE(cut.find("# index 0: A; columns: s_k, z, mission\n0.0000 100.00 1\n0.5000 110.00 1\n1.0000 100.00 1\n\n"
+                       "0.0000 100.00 2\n0.0000 105.00 2\n\n\n# index 1: B;"),
+              std::string::npos)
+        << cut;
+    // mission colours: the mission column is read with `lc variable`, line types 1..4 are the colours
+    const std::string top = mh::test::read_text(out / "top_A.dat");
+    EXPECT_NE(top.find("102.60 51.30 1\n205.20 256.50 1\n307.80 461.70 1\n\n205.20 51.30 2\n"), std::string::npos) << top;
+    EXPECT_NE(top.find("102.60 410.40 15.39 1\n102.60 102.60 15.39 2\n"), std::string::npos);  // Table 4 cylinders 1, 2
+    EXPECT_EQ(top.find("76.80"), std::string::npos);  // interference trails only in top_first4
+    EXPECT_NE(mh::test::read_text(out / "top_first4.dat").find("76.80 100.00 0\n81.80 100.00 0\n"), std::string::npos);
+    const std::string gp = mh::test::read_text(out / "top_A.gp");
+    EXPECT_NE(gp.find("set linetype 1 lc rgb '#d62728'"), std::string::npos);
+    EXPECT_NE(gp.find("set linetype 4 lc rgb '#8e44ad'"), std::string::npos);
+    EXPECT_NE(gp.find("'top_A.dat' index 0 using 1:2:3 with lines lc variable"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("set size ratio -1"), std::string::npos);
+    EXPECT_NE(gp.find("'terrain.dat' using 1:2:3 with image"), std::string::npos);
+    // the terrain under UAV 1 (planning DGM, H_safe = 20): 30 m at the start cell, 0 beyond it; the first
+    // segment (229.4 m horizontally) is sampled 230 times, the second sample at s = 0.5 / 230
+    const std::string prof = mh::test::read_text(out / "terrain_profile_A.dat");
+    EXPECT_NE(prof.find("columns: s_k, h, h + H_safe\n0.0000 30.00 50.00\n0.0022 0.00 20.00\n"), std::string::npos) << prof.substr(0, 600);
+    // the heat map: the maximum of the 4 x 4 block of cells 101..104 x 49..52 at its centre
+    const std::string ter = mh::test::read_text(out / "terrain.dat");
+    EXPECT_NE(ter.find("\n102.0 50.0 30.0\n"), std::string::npos);
+    EXPECT_NE(ter.find("\n102.0 46.0 0.0\n"), std::string::npos);
+    // the 3-D view is PNG only (a surface of many quads)
+    EXPECT_EQ(mh::test::read_text(out / "view3d.gp").find(".svg"), std::string::npos);
+}
+
+TEST(UavFigures, PursuitMarkersAndMinimumDistance) {
+    const fs::path dir = pursuit_dir("pursuit");
+    const fs::path out = dir / "figures";
+    const auto r = write_uav_figures(dir, out, no_gnuplot());
+    EXPECT_EQ(r.scripts.size(), 2u);
+    const std::string top = mh::test::read_text(out / "pursuit_top_X.dat");
+    // markers every 10 steps (pursuer 1: t = 0, 10; pursuer 2: t = 0), last positions, the evader's markers
+    EXPECT_NE(top.find("columns: x, y, pursuer, t\n100.00 200.00 1 0\n200.00 200.00 1 10\n\n300.00 100.00 2 0\n\n\n"), std::string::npos)
+        << top;
+    EXPECT_NE(top.find("last positions; columns: x, y, pursuer, t\n210.00 200.00 1 11\n300.00 115.00 2 3\n"), std::string::npos);
+    EXPECT_NE(top.find("evader every 10 steps; columns: x, y, t\n376.50 256.50 0\n376.50 266.50 10\n"), std::string::npos);
+    const std::string md = mh::test::read_text(out / "pursuit_min_distance.dat");
+    EXPECT_NE(md.find("# index 0: X; columns: t, minimum distance (m)\n0 223.6068\n1 200.5000\n4 ?\n"), std::string::npos) << md;
+    EXPECT_NE(mh::test::read_text(out / "pursuit_min_distance.gp").find("30 with lines"), std::string::npos);
+}
+
+TEST(UavFigures, ErrorsNameFileLineAndField) {
+    const fs::path dir = mh::test::fresh_test_dir("errors");
+    EXPECT_NE(error_of(dir).find((dir / "trajectories.csv").string() + ": cannot open the file"), std::string::npos) << error_of(dir);
+
+    const std::string t = (dir / "trajectories.csv").string();
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario1", "A", "1", "planned", 1, 0, 1, 2, 3) +
+                                                       "scenario1,A,1,planned,1,1,abc,2,3,,,,,,,,,,,\n");
+    EXPECT_NE(error_of(dir).find(t + ":3: field 'x': not a finite number: 'abc'"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario1", "A", "1", "planned", 1, 0, 1, 2, 3) +
+                                                       "scenario1,A,1,planned,1,1,4,5\n");
+    EXPECT_NE(error_of(dir).find(t + ":3: 8 fields, the header has 20"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", "scenario,algorithm,uav_id,kind,mission,t,x,y\n");
+    EXPECT_NE(error_of(dir).find(t + ":1: the header has no column 'z'"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario1", "A", "1", "planned", 1, 0, 1, 2, 3) +
+                                                       row("scenario1", "A", "1", "planned", 1, 2, 1, 2, 3));
+    EXPECT_NE(error_of(dir).find(t + ":3: field 't': t = 2 of UAV 1, expected t = 1"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario1", "A", "1", "flying", 1, 0, 1, 2, 3));
+    EXPECT_NE(error_of(dir).find(t + ":2: field 'kind': 'flying' is neither"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario1", "A", "1", "planned", 7, 0, 1, 2, 3));
+    EXPECT_NE(error_of(dir).find("UAV 1 (A): mission 7 is not a mission of scenario1"), std::string::npos) << error_of(dir);
+    mh::test::write_text(dir / "trajectories.csv", std::string(kHeader) + row("scenario9", "A", "1", "planned", 1, 0, 1, 2, 3));
+    EXPECT_NE(error_of(dir).find(t + ":2: field 'scenario': 'scenario9' is not"), std::string::npos) << error_of(dir);
+
+    // pursuit: the minimum-distance file
+    const fs::path p = pursuit_dir("errors_pursuit");
+    mh::test::write_text(p / "pursuit_min_distance.csv", "scenario,algorithm,t,min_distance\npursuit,X,zero,1\n");
+    EXPECT_NE(error_of(p).find((p / "pursuit_min_distance.csv").string() + ":2: field 't': not an integer: 'zero'"), std::string::npos)
+        << error_of(p);
+
+    // a terrain that does not match the manifest's checksum
+    const fs::path s = scenario_dir("errors_manifest");
+    mh::test::write_text(s / "manifest.json", R"({"dgm_checksums": {"physical": "0000000000000000", "planning": "0000000000000000"}})");
+    EXPECT_NE(error_of(s).find((s / "manifest.json").string() + ": field 'dgm_checksums.physical' is 0000000000000000"),
+              std::string::npos)
+        << error_of(s);
+}
+
+TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
+    const auto gnuplot = analysis::find_program("gnuplot");
+    if (!gnuplot) GTEST_SKIP() << "gnuplot is not installed";
+    const fs::path dir = scenario_dir("gnuplot");
+    const fs::path out = dir / "figures";
+    const auto r = write_uav_figures(dir, out);
+    EXPECT_EQ(r.message, "");
+    EXPECT_EQ(r.images.size(), 13u);  // 7 PNG, 6 SVG (view3d: PNG only)
+    const std::string png = mh::test::read_text(out / "altitude_cutaway.png");
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_NE(mh::test::read_text(out / "top_A.svg").find("<svg"), std::string::npos);
+    for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    fs::remove(out / "terrain_profile_B.png");
+    const analysis::ProcessResult run = analysis::run_program(*gnuplot, {"terrain_profile_B.gp"}, out);
+    EXPECT_EQ(run.exit_code, 0) << run.error_output;
+    EXPECT_GT(fs::file_size(out / "terrain_profile_B.png"), 1000u);
+
+    const fs::path p = pursuit_dir("gnuplot_pursuit");
+    const auto rp = write_uav_figures(p, p / "figures");
+    EXPECT_EQ(rp.message, "");
+    EXPECT_EQ(rp.images.size(), 4u);
+}
+
+}  // namespace
+}  // namespace mh::uav
