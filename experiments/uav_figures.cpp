@@ -168,7 +168,7 @@ long long numeric_id(const std::string& id) {
 
 std::string path_curve_xy(const Track& t, int colour_column) {
     std::string s;
-    for (const auto& p : t.points) s += fmt::format("{} {} {}\n", num(p.x, 2), num(p.y, 2), colour_column);
+    for (const auto& p : t.points) s += fmt::format("{} {} {}\n", num(p.x, 1), num(p.y, 1), colour_column);
     return s;
 }
 
@@ -225,26 +225,33 @@ double manifest_h_safe(const fs::path& dir, double fallback) {
     return j["evaluator"]["h_safe"].get<double>();
 }
 
-// The heat map: max-pooled blocks of step x step cells at uniform centres.
+// The heat map: max-pooled blocks of step x step cells, in gnuplot's matrix
+// format (line b holds the blocks of y in ((b-1) step, b step], column a those
+// of x; the centre of block (a, b) (0-based) is ((a + 0.5) step, (b + 0.5) step)).
 std::string terrain_dat(const Dgm& h, int step) {
-    std::string s = fmt::format("# mhbench: terrain heat map, the maximum height (m) of blocks of {} x {} cells of the DGM ({} x {});\n"
-                                "# columns: x, y (block centre), height; one line of blocks per x\n",
-                                step, step, h.nx(), h.ny());
+    std::string s = fmt::format("# mhbench: terrain heat map: the maximum height (m) of blocks of {0} x {0} cells of the DGM ({1} x {2})\n"
+                                "# gnuplot matrix: one line per y block, one column per x block; block (a, b) centred at "
+                                "((a + 0.5) {0}, (b + 0.5) {0})\n",
+                                step, h.nx(), h.ny());
     const int bx = (h.nx() + step - 1) / step, by = (h.ny() + step - 1) / step;
-    for (int a = 0; a < bx; ++a) {
-        if (a > 0) s += "\n";
-        for (int b = 0; b < by; ++b) {
+    for (int b = 0; b < by; ++b) {
+        for (int a = 0; a < bx; ++a) {
             double m = -std::numeric_limits<double>::infinity();
             for (int i = a * step + 1; i <= std::min((a + 1) * step, h.nx()); ++i)
                 for (int j = b * step + 1; j <= std::min((b + 1) * step, h.ny()); ++j) m = std::max(m, h.at(i, j));
-            s += fmt::format("{} {} {}\n", num((a + 0.5) * step, 1), num((b + 0.5) * step, 1), num(m, 1));
+            s += fmt::format("{}{:g}", a > 0 ? " " : "", std::round(m * 10) / 10);
         }
+        s += "\n";
     }
     return s;
 }
 
+// gnuplot's columns of a terrain.dat point.
+std::string terrain_using(int step) { return fmt::format("(($1 + 0.5) * {0}):(($2 + 0.5) * {0}):3", step); }
+
 struct ScenarioContext {
     ScenarioParams params;
+    int terrain_step = 4;
     std::vector<Mission> missions;
     std::vector<Cylinder> cylinders;
     const TrajectoryData* data = nullptr;
@@ -272,10 +279,13 @@ std::vector<int> missions_in(const std::vector<const Track*>& tracks) {
 }
 
 // A top view (Figs. 23, 24, 26, 29): paths by mission over the terrain heat map.
+// `svg`: also an SVG (the terrain is embedded as a PNG image; dense figures with
+// 120 paths are PNG only to keep the committed files small).
 FigureFiles top_view(const ScenarioContext& c, const std::string& name, const std::string& title,
-                     const std::vector<const Track*>& paths, const std::vector<const Track*>& trails) {
+                     const std::vector<const Track*>& paths, const std::vector<const Track*>& trails, bool svg) {
     FigureFiles f;
     f.name = name;
+    f.svg = svg;
     DatFile dat(fmt::format("# mhbench: UAV top view, {}; positions in m\n", title));
     std::vector<std::string> curves;
     for (const Track* t : paths) curves.push_back(path_curve_xy(*t, t->mission));
@@ -299,9 +309,9 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
     f.data = dat.text();
 
     const std::string d = gp_quote(name + ".dat");
-    std::string plot = fmt::format("plot 'terrain.dat' using 1:2:3 with image notitle, \\\n"
+    std::string plot = fmt::format("plot 'terrain.dat' matrix using {} with image notitle, \\\n"
                                    "     {} index {} using 1:2:3 with lines lc variable lw 0.8 notitle",
-                                   d, i_paths);
+                                   terrain_using(c.terrain_step), d, i_paths);
     if (i_trails >= 0) plot += fmt::format(", \\\n     {} index {} using 1:2 with lines lc rgb '#202020' dt 2 lw 1 title 'interference UAVs'", d, i_trails);
     if (i_cyl >= 0)
         plot += fmt::format(", \\\n     {} index {} using 1:2:3 with circles lc rgb '#1f3a93' fs transparent solid 0.35 border lc rgb '#1f3a93' title 'obstacles'", d, i_cyl);
@@ -310,7 +320,7 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
                         d, i_ends, d, i_ends);
     plot += mission_keys(missions_in(paths)) + "\n";
     const Box& r = c.params.region;
-    f.script = script_head(name, title, true) + mission_linetypes() +
+    f.script = script_head(name, title, svg) + mission_linetypes() +
                fmt::format("set title {} noenhanced\n", gp_quote(title)) +
                fmt::format("set size ratio -1\nset xrange [{}:{}]\nset yrange [{}:{}]\n", r.lo.x, r.hi.x, r.lo.y, r.hi.y) +
                "set xlabel 'x (m)'\nset ylabel 'y (m)'\n"
@@ -318,7 +328,7 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
                "set cblabel 'terrain height (m)'\n"
                "set key outside center bottom horizontal maxrows 2 samplen 2\n"
                "set tics out\n" +
-               analysis::script_outputs(plot, 900, 900, true);
+               analysis::script_outputs(plot, 900, 900, svg);
     return f;
 }
 
@@ -333,7 +343,7 @@ FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::
     std::vector<std::string> curves;
     for (const Track* t : paths) {
         std::string s;
-        for (const auto& p : t->points) s += fmt::format("{} {} {} {}\n", num(p.x, 2), num(p.y, 2), num(p.z, 2), t->mission);
+        for (const auto& p : t->points) s += fmt::format("{} {} {} {}\n", num(p.x, 1), num(p.y, 1), num(p.z, 1), t->mission);
         curves.push_back(s);
     }
     const int i_paths = dat.add("planned paths; columns: x, y, z, mission", curves);
@@ -361,9 +371,9 @@ FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::
     }
     f.data = dat.text();
     const std::string d = gp_quote(f.name + ".dat");
-    std::string plot = fmt::format("splot 'terrain.dat' every 2:2 using 1:2:3 with pm3d notitle, \\\n"
+    std::string plot = fmt::format("splot 'terrain.dat' matrix every 2:2 using {} with pm3d notitle, \\\n"
                                    "      {} index {} using 1:2:3:4 with lines lc variable lw 2.5 notitle",
-                                   d, i_paths);
+                                   terrain_using(c.terrain_step), d, i_paths);
     if (i_cyl >= 0) plot += fmt::format(", \\\n      {} index {} using 1:2:3 with lines lc rgb '#1f3a93' lw 0.8 title 'obstacles'", d, i_cyl);
     std::string keys;
     for (int m : missions_in(paths)) keys += fmt::format(", \\\n      NaN with lines lt {} lw 2.5 title 'mission {}'", m, m);
@@ -386,6 +396,7 @@ FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::
 FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::string>& algs) {
     FigureFiles f;
     f.name = "altitude_cutaway";
+    f.svg = false;  // 960 curves: PNG only
     const std::string title = fmt::format("{}: altitude cut-away, z against s_k", c.params.name);
     DatFile dat(fmt::format("# mhbench: {}; s_k = ((p - S)_h . (E - S)_h) / |E - S|_h^2 with S, E of the mission (Table 6)\n", title));
     std::string panels;
@@ -395,7 +406,7 @@ FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::st
         for (const Track* t : tracks) {
             const Mission m = *find_mission(c.missions, t->mission);
             std::string s;
-            for (const auto& p : t->points) s += fmt::format("{} {} {}\n", num(mission_progress(m, p), 4), num(p.z, 2), t->mission);
+            for (const auto& p : t->points) s += fmt::format("{} {} {}\n", num(mission_progress(m, p), 4), num(p.z, 1), t->mission);
             curves.push_back(s);
         }
         const int idx = dat.add(fmt::format("{}; columns: s_k, z, mission", algs[a]), curves);
@@ -415,9 +426,9 @@ FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::st
         fmt::format("set multiplot layout {},{} title {} noenhanced\n", rows, cols,
                     gp_quote(title + " (mission 1 red, 2 green, 3 yellow, 4 purple; every test UAV)")) +
         panels + "unset multiplot\n";
-    f.script = script_head(f.name, title, true) + mission_linetypes() +
+    f.script = script_head(f.name, title, false) + mission_linetypes() +
                fmt::format("set xlabel 's_k'\nset ylabel 'z (m)'\nset grid\nset yrange [{}:{}]\nunset key\n", zlo, zhi) +
-               analysis::script_outputs(plot, 420 * cols, 380 * rows + 40, true, true);
+               analysis::script_outputs(plot, 420 * cols, 380 * rows + 40, false, true);
     return f;
 }
 
@@ -425,6 +436,7 @@ FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::st
 FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, const Dgm& planning, double h_safe) {
     FigureFiles f;
     f.name = "terrain_profile_" + analysis::file_stem(alg);
+    f.svg = false;  // the terrain sampled every metre: PNG only
     const std::string title = fmt::format("{} {}: altitude and terrain along the first UAV of each mission", c.params.name, alg);
     DatFile dat(fmt::format("# mhbench: {}; h(x, y) from the planning DGM, H_safe = {}\n", title, h_safe));
     std::map<int, const Track*> first;
@@ -448,7 +460,7 @@ FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, co
         const int it = dat.add(fmt::format("mission {}, UAV {}: terrain under the path; columns: s_k, h, h + H_safe", mi, t->uav_id), {ter});
         const std::string d = gp_quote(f.name + ".dat");
         panels += fmt::format("set title 'mission {}, UAV {}' noenhanced\n", mi, t->uav_id);
-        panels += fmt::format("plot {} index {} using 1:2 with lines lc rgb '#000000' lw 1.2 title 'terrain h(x,y)', \\\n"
+        panels += fmt::format("plot {} index {} using 1:2 with lines lc rgb '#000000' lw 1.2 title 'h(x,y) (planning DGM)', \\\n"
                               "     {} index {} using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{{safe}}', \\\n"
                               "     {} index {} using 1:2 with linespoints lt {} ps 0.35 lw 1.5 title 'UAV z'\n",
                               d, it, d, it, d, iw, mi);
@@ -458,9 +470,9 @@ FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, co
     const int cols = std::min(n, 2), rows = (n + 1) / 2;
     const std::string plot = fmt::format("set multiplot layout {},{} title {} noenhanced\n", rows, std::max(cols, 1), gp_quote(title)) +
                              panels + "unset multiplot\n";
-    f.script = script_head(f.name, title, true) + mission_linetypes() +
+    f.script = script_head(f.name, title, false) + mission_linetypes() +
                "set xlabel 's_k'\nset ylabel 'height (m)'\nset grid\nset key below horizontal samplen 2\nset yrange [0:*]\n" +
-               analysis::script_outputs(plot, 1100, 450 * std::max(rows, 1) + 40, true, true);
+               analysis::script_outputs(plot, 1100, 450 * std::max(rows, 1) + 40, false, true);
     return f;
 }
 
@@ -479,8 +491,8 @@ void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioI
     const std::vector<std::string> algs = data.algorithms();
     if (algs.empty()) throw FigureInputError(fmt::format("{}: no planned UAV rows (run with --trajectories all)", source));
     const Terrain terrain = load_terrain(dir, id);
-    const int step = options.terrain_step > 0 ? options.terrain_step : (id == ScenarioId::Field ? 4 : 5);
-    terrain_out = terrain_dat(terrain.physical, step);
+    c.terrain_step = options.terrain_step > 0 ? options.terrain_step : (id == ScenarioId::Field ? 4 : 5);
+    terrain_out = terrain_dat(terrain.physical, c.terrain_step);
     const double h_safe = manifest_h_safe(dir, c.params.cost.h_safe);
     const auto trails = interference_of(data);
 
@@ -489,11 +501,11 @@ void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioI
     for (const Track* t : planned_of(data, algs.front())) first.emplace(t->mission, t);
     std::vector<const Track*> first4;
     for (const auto& [m, t] : first) first4.push_back(t);
-    figures.push_back(top_view(c, "top_first4", fmt::format("{} {}: first UAV of each mission", c.params.name, algs.front()), first4, trails));
+    figures.push_back(top_view(c, "top_first4", fmt::format("{} {}: first UAV of each mission", c.params.name, algs.front()), first4, trails, true));
     for (const auto& a : algs) {
         const auto paths = planned_of(data, a);
         figures.push_back(top_view(c, "top_" + analysis::file_stem(a), fmt::format("{} {}: all {} test UAVs", c.params.name, a, paths.size()),
-                                   paths, {}));
+                                   paths, {}, false));
     }
     double zmax = 0;
     for (double v : terrain.physical.values()) zmax = std::max(zmax, v);
