@@ -13,6 +13,7 @@
 #include "experiments/runner.hpp"
 #include "experiments/seeding.hpp"
 #include "experiments/study.hpp"
+#include "experiments/uav_experiment.hpp"
 #include "tests/study_fixtures.hpp"
 
 namespace {
@@ -350,6 +351,11 @@ TEST(StudyFiles, AllShippedStudiesAreValid) {
     for (const auto& e : std::filesystem::directory_iterator(std::string(MHBENCH_SOURCE_DIR) + "/experiments")) {
         if (e.path().extension() != ".json") continue;
         SCOPED_TRACE(e.path().string());
+        if (mh::uav::is_uav_study_file(e.path())) {  // "kind": "uav-...": the UAV experiments' own format
+            EXPECT_NO_THROW((void)mh::uav::load_uav_study(e.path()));
+            ++n;
+            continue;
+        }
         EXPECT_NO_THROW({
             const auto s = mh::load_study(e.path());
             mh::validate_study(s, {});
