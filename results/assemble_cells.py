@@ -28,6 +28,10 @@ def num(v):
     return f"{v:.4g}" if a < 100 else f"{v:.3f}"
 
 
+def sd(v):
+    return f"{v:.3e}" if v != 0 and abs(v) < 1e-2 else f"{v:.4g}"
+
+
 def verdict(x):
     v = x["verdict"]
     if v == "inconsistent":
@@ -36,7 +40,7 @@ def verdict(x):
 
 
 def ours(x):
-    return f"{num(x['ours']['mean'])} | {num(x['ours']['std'])} | {x['p']:.2g} | {verdict(x)}"
+    return f"{num(x['ours']['mean'])} | {sd(x['ours']['std'])} | {x['p']:.2g} | {verdict(x)}"
 
 
 algs = []
@@ -53,7 +57,7 @@ for a in algs:
     for f in functions:
         s = S[(f, a)]
         o = O[(f, a)]
-        print(f"| {f} | {a} | {num(s['published']['mean'])} | {num(s['published']['std'])} | {ours(s)} | {ours(o)} |")
+        print(f"| {f} | {a} | {num(s['published']['mean'])} | {sd(s['published']['std'])} | {ours(s)} | {ours(o)} |")
         if a == "DCS":
             v = V[(f, a)]
             print(f"| {f} | DCS-reference (seed bounds) | | | {ours(v)} | | | | |")
