@@ -581,8 +581,11 @@ void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<
                        const std::filesystem::path& out) {
     write_file_atomic(out / "manifest.json", manifest(study, w).dump(2) + "\n");
     if (study.dump_terrain) {
-        write_dgm_binary(*w.physical, out / "terrain_physical.dgm");
-        write_dgm_binary(*w.planning, out / "terrain_planning.dgm");
+        for (const auto& [dgm, name] : {std::pair{w.physical.get(), "terrain_physical.dgm"},
+                                        std::pair{w.planning.get(), "terrain_planning.dgm"}}) {
+            write_dgm_binary(*dgm, out / (std::string(name) + ".tmp"));
+            std::filesystem::rename(out / (std::string(name) + ".tmp"), out / name);
+        }
     }
     if (study.kind == "uav-pursuit") write_pursuit(study, w, records, out);
     else write_scenario(study, w, records, out);
