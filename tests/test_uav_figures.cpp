@@ -4,7 +4,9 @@
 // line and field, and gnuplot rendering when it is installed.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -103,32 +105,50 @@ TEST(UavFigures, ScenarioFilesAndData) {
 
     // s_k and the mission column: UAV 1 at S, the midpoint and E; UAV 2 perpendicular to its line
     const std::string cut = mh::test::read_text(out / "altitude_cutaway.dat");
-    EXPECT_NE(cut.find("# index 0: A; columns: s_k, z, mission\n0.0000 100.00 1\n0.5000 110.00 1\n1.0000 100.00 1\n\n"
-                       "0.0000 100.00 2\n0.0000 105.00 2\n\n\n# index 1: B;"),
+    EXPECT_NE(cut.find("# index 0: A; columns: s_k, z, mission\n0.0000 100.0 1\n0.5000 110.0 1\n1.0000 100.0 1\n\n"
+                       "0.0000 100.0 2\n0.0000 105.0 2\n\n\n# index 1: B;"),
               std::string::npos)
         << cut;
     // mission colours: the mission column is read with `lc variable`, line types 1..4 are the colours
     const std::string top = mh::test::read_text(out / "top_A.dat");
-    EXPECT_NE(top.find("102.60 51.30 1\n205.20 256.50 1\n307.80 461.70 1\n\n205.20 51.30 2\n"), std::string::npos) << top;
+    EXPECT_NE(top.find("102.6 51.3 1\n205.2 256.5 1\n307.8 461.7 1\n\n205.2 51.3 2\n"), std::string::npos) << top;
     EXPECT_NE(top.find("102.60 410.40 15.39 1\n102.60 102.60 15.39 2\n"), std::string::npos);  // Table 4 cylinders 1, 2
-    EXPECT_EQ(top.find("76.80"), std::string::npos);  // interference trails only in top_first4
-    EXPECT_NE(mh::test::read_text(out / "top_first4.dat").find("76.80 100.00 0\n81.80 100.00 0\n"), std::string::npos);
+    EXPECT_EQ(top.find("76.8"), std::string::npos);  // interference trails only in top_first4
+    EXPECT_NE(mh::test::read_text(out / "top_first4.dat").find("76.8 100.0 0\n81.8 100.0 0\n"), std::string::npos);
     const std::string gp = mh::test::read_text(out / "top_A.gp");
     EXPECT_NE(gp.find("set linetype 1 lc rgb '#d62728'"), std::string::npos);
     EXPECT_NE(gp.find("set linetype 4 lc rgb '#8e44ad'"), std::string::npos);
     EXPECT_NE(gp.find("'top_A.dat' index 0 using 1:2:3 with lines lc variable"), std::string::npos) << gp;
     EXPECT_NE(gp.find("set size ratio -1"), std::string::npos);
-    EXPECT_NE(gp.find("'terrain.dat' using 1:2:3 with image"), std::string::npos);
+    EXPECT_NE(gp.find("'terrain.dat' matrix using (($1 + 0.5) * 4):(($2 + 0.5) * 4):3 with image"), std::string::npos) << gp;
     // the terrain under UAV 1 (planning DGM, H_safe = 20): 30 m at the start cell, 0 beyond it; the first
     // segment (229.4 m horizontally) is sampled 230 times, the second sample at s = 0.5 / 230
     const std::string prof = mh::test::read_text(out / "terrain_profile_A.dat");
     EXPECT_NE(prof.find("columns: s_k, h, h + H_safe\n0.0000 30.00 50.00\n0.0022 0.00 20.00\n"), std::string::npos) << prof.substr(0, 600);
-    // the heat map: the maximum of the 4 x 4 block of cells 101..104 x 49..52 at its centre
-    const std::string ter = mh::test::read_text(out / "terrain.dat");
-    EXPECT_NE(ter.find("\n102.0 50.0 30.0\n"), std::string::npos);
-    EXPECT_NE(ter.find("\n102.0 46.0 0.0\n"), std::string::npos);
-    // the 3-D view is PNG only (a surface of many quads)
+    // the heat map (matrix: line = y block, column = x block, 129 x 129 blocks of 4 x 4 cells): the
+    // block of cells 101..104 x 49..52 is column 25 of data line 12 (0-based), its maximum 30
+    std::vector<std::vector<std::string>> grid;
+    {
+        std::istringstream in(mh::test::read_text(out / "terrain.dat"));
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#') continue;
+            std::istringstream ls(line);
+            std::vector<std::string> v;
+            for (std::string x; ls >> x;) v.push_back(x);
+            grid.push_back(v);
+        }
+    }
+    ASSERT_EQ(grid.size(), 129u);
+    ASSERT_EQ(grid[12].size(), 129u);
+    EXPECT_EQ(grid[12][25], "30");
+    EXPECT_EQ(grid[12][24], "0");
+    EXPECT_EQ(grid[11][25], "0");
+    EXPECT_EQ(grid[13][25], "0");
+    // PNG only but for top_first4 (the 3-D surface, 120-path and densely sampled figures)
     EXPECT_EQ(mh::test::read_text(out / "view3d.gp").find(".svg"), std::string::npos);
+    EXPECT_EQ(mh::test::read_text(out / "top_A.gp").find(".svg"), std::string::npos);
+    EXPECT_NE(mh::test::read_text(out / "top_first4.gp").find("set output outbase.'.svg'"), std::string::npos);
 }
 
 TEST(UavFigures, PursuitMarkersAndMinimumDistance) {
@@ -191,10 +211,10 @@ TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
     const fs::path out = dir / "figures";
     const auto r = write_uav_figures(dir, out);
     EXPECT_EQ(r.message, "");
-    EXPECT_EQ(r.images.size(), 13u);  // 7 PNG, 6 SVG (view3d: PNG only)
+    EXPECT_EQ(r.images.size(), 8u);  // 7 PNG, the SVG of top_first4
     const std::string png = mh::test::read_text(out / "altitude_cutaway.png");
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-    EXPECT_NE(mh::test::read_text(out / "top_A.svg").find("<svg"), std::string::npos);
+    EXPECT_NE(mh::test::read_text(out / "top_first4.svg").find("<svg"), std::string::npos);
     for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     fs::remove(out / "terrain_profile_B.png");
     const analysis::ProcessResult run = analysis::run_program(*gnuplot, {"terrain_profile_B.gp"}, out);
