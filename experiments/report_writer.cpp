@@ -19,20 +19,9 @@
 
 #include "experiments/seeding.hpp"
 #include "experiments/statistics.hpp"
+#include "experiments/build_info.hpp"
 #include "optimizers/optimizer.hpp"
 
-#ifndef MHBENCH_VERSION
-#define MHBENCH_VERSION "unknown"
-#endif
-#ifndef MHBENCH_GIT_COMMIT
-#define MHBENCH_GIT_COMMIT "unknown"
-#endif
-#ifndef MHBENCH_COMPILER
-#define MHBENCH_COMPILER "unknown"
-#endif
-#ifndef MHBENCH_CXX_FLAGS
-#define MHBENCH_CXX_FLAGS ""
-#endif
 
 namespace mh {
 namespace {
@@ -257,10 +246,10 @@ nlohmann::json collect_environment(int threads) {
     std::tm tm{};
     ::gmtime_r(&now, &tm);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return {{"mhbench_version", MHBENCH_VERSION},
-            {"git_commit", MHBENCH_GIT_COMMIT},
-            {"compiler", MHBENCH_COMPILER},
-            {"flags", trim(MHBENCH_CXX_FLAGS)},
+    return {{"mhbench_version", build_info().version},
+            {"git_commit", build_info().git_commit},
+            {"compiler", build_info().compiler},
+            {"flags", trim(build_info().flags)},
             {"cpu", cpu},
             {"host", std::string(host)},
             {"date", std::string(date)},

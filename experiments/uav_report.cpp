@@ -11,17 +11,12 @@
 
 #include <fmt/format.h>
 
+#include "experiments/build_info.hpp"
 #include "optimizers/optimizer.hpp"
 #include "planning/terrain_field.hpp"
 #include "planning/terrain_io.hpp"
 #include "planning/terrain_urban.hpp"
 
-#ifndef MHBENCH_VERSION
-#define MHBENCH_VERSION "unknown"
-#endif
-#ifndef MHBENCH_GIT_COMMIT
-#define MHBENCH_GIT_COMMIT "unknown"
-#endif
 
 namespace mh::uav {
 
@@ -117,7 +112,7 @@ json manifest(const UavStudy& study, const World& w) {
     const ScenarioParams& p = w.params;
     json m;
     m["study"] = study.document;
-    m["software"] = {{"name", "mhbench"}, {"version", MHBENCH_VERSION}, {"git_commit", MHBENCH_GIT_COMMIT},
+    m["software"] = {{"name", "mhbench"}, {"version", build_info().version}, {"git_commit", build_info().git_commit},
                      {"evaluator_kernel", std::string(LocalPathCost::kernel_isa())}};
     const CostParams& c = p.cost;
     m["table_p"] = {{"scenario", p.name},

@@ -15,6 +15,7 @@
 #include "experiments/point_io.hpp"
 #include "experiments/problems.hpp"
 #include "tests/support/cec2022_test_data.hpp"
+#include "tests/support/test_problems.hpp"
 
 namespace {
 
@@ -245,7 +246,7 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-    const std::string exe = std::string(MHBENCH_BINARY_DIR) + "/tools/mhbench";
+    const std::string exe = std::string(mh::test::binary_dir()) + "/tools/mhbench";
     Run r;
     if (!fs::exists(exe)) return r;
     FILE* p = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
@@ -261,7 +262,7 @@ Run run(const std::string& args) {
 class Command : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!fs::exists(std::string(MHBENCH_BINARY_DIR) + "/tools/mhbench"))
+        if (!fs::exists(std::string(mh::test::binary_dir()) + "/tools/mhbench"))
             GTEST_SKIP() << "build the mhbench target first";
     }
     std::string data = "--data-dir '" + mh::test::cec2022_data_dir().string() + "'";

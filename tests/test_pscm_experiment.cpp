@@ -17,6 +17,7 @@
 #include "experiments/uav_experiment.hpp"
 #include "experiments/uav_report.hpp"
 #include "optimizers/rng.hpp"
+#include "tests/support/test_problems.hpp"
 
 namespace mh::uav {
 namespace {
@@ -239,12 +240,12 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
 
 TEST(UavExperiment, CommittedStudyFilesParse) {
     for (const char* f : {"uav_scenario1.json", "uav_scenario2.json", "uav_pursuit.json", "uav_smoke.json"}) {
-        const UavStudy s = load_uav_study(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / f);
+        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
         EXPECT_FALSE(s.algorithms.empty()) << f;
     }
     // what `mhbench run FILE` dispatches on
-    EXPECT_TRUE(is_uav_study_file(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "uav_pursuit.json"));
-    EXPECT_FALSE(is_uav_study_file(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "no_such_file.json"));
+    EXPECT_TRUE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "uav_pursuit.json"));
+    EXPECT_FALSE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "no_such_file.json"));
     const fs::path other = temp_dir("other") += ".json";
     {
         std::ofstream out(other);
@@ -252,7 +253,7 @@ TEST(UavExperiment, CommittedStudyFilesParse) {
     }
     EXPECT_FALSE(is_uav_study_file(other));
     fs::remove(other);
-    const UavStudy s1 = load_uav_study(fs::path(MHBENCH_SOURCE_DIR) / "experiments" / "uav_scenario1.json");
+    const UavStudy s1 = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "uav_scenario1.json");
     EXPECT_EQ(s1.algorithms.size(), 8u);
     EXPECT_EQ(s1.uavs_per_mission, 30);
 }

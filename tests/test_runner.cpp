@@ -19,6 +19,7 @@
 #include "experiments/runner.hpp"
 #include "experiments/seeding.hpp"
 #include "tests/study_fixtures.hpp"
+#include "tests/support/test_problems.hpp"
 
 namespace {
 
@@ -304,7 +305,7 @@ TEST(RunnerFailure, AFailingRunStopsTheStudyAndKeepsTheFinishedRuns) {
 
 // ---- the mhbench binary ----
 
-const std::string kBinary = std::string(MHBENCH_BINARY_DIR) + "/tools/mhbench";
+const std::string kBinary = std::string(mh::test::binary_dir()) + "/tools/mhbench";
 
 struct Output {
     int code;
@@ -422,7 +423,7 @@ TEST(Binary, BadInputFailsBeforeAnythingRuns) {
     EXPECT_NE(o.text.find("problem 'rosenbrock' (basic:rosenbrock) at D = 1"), std::string::npos) << o.text;
     EXPECT_FALSE(fs::exists(out));
     // --dry-run: task k goes to shard k mod 2; 7 groups of 5 runs, odd k of those matching "sphere"
-    o = shell(kBinary + " run " + MHBENCH_SOURCE_DIR + "/experiments/smoke_basic.json --dry-run --shard 1/2 --only sphere");
+    o = shell(kBinary + " run " + mh::test::source_dir() + "/experiments/smoke_basic.json --dry-run --shard 1/2 --only sphere");
     EXPECT_EQ(o.code, 0) << o.text;
     EXPECT_NE(o.text.find("RS/sphere/2  2 runs\nRS/sphere/10  3 runs\nRS/sphere-narrow/10  2 runs\n"
                           "smoke_basic: study valid; 7 of 35 tasks selected"), std::string::npos) << o.text;

@@ -15,6 +15,7 @@
 #include "experiments/study.hpp"
 #include "experiments/uav_experiment.hpp"
 #include "tests/study_fixtures.hpp"
+#include "tests/support/test_problems.hpp"
 
 namespace {
 
@@ -348,7 +349,7 @@ namespace {
 // Every study file shipped under experiments/ parses and validates.
 TEST(StudyFiles, AllShippedStudiesAreValid) {
     int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::string(MHBENCH_SOURCE_DIR) + "/experiments")) {
+    for (const auto& e : std::filesystem::directory_iterator(std::string(mh::test::source_dir()) + "/experiments")) {
         if (e.path().extension() != ".json") continue;
         SCOPED_TRACE(e.path().string());
         if (mh::uav::is_uav_study_file(e.path())) {  // "kind": "uav-...": the UAV experiments' own format

@@ -23,6 +23,7 @@ fi
 
 bash tools/install-cec2022-data.sh
 
+export CCACHE_BASEDIR="$root"  # ccache (when installed) then shares objects between checkouts
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 

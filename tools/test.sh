@@ -5,10 +5,13 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
+export CCACHE_BASEDIR="$root"  # ccache (when installed) then shares objects between checkouts
 bash tools/install-cec2022-data.sh >/dev/null
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF >/dev/null
+  # -O1 with line tables: readable sanitizer stacks at half the compile time of -O2 -g.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1" \
+    -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF >/dev/null
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
   dir=build

@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/test_problems.hpp"
+
 namespace mh::test {
 
 struct FixtureResult {
@@ -65,11 +67,7 @@ inline nlohmann::json make_report_json(const std::vector<std::string>& algorithm
 
 // A fresh, empty directory for one test under the build tree.
 inline std::filesystem::path fresh_test_dir(const std::string& name) {
-#ifdef MHBENCH_BINARY_DIR
-    const std::filesystem::path root = std::filesystem::path(MHBENCH_BINARY_DIR) / "test-output";
-#else
-    const std::filesystem::path root = std::filesystem::temp_directory_path() / "mhbench-test-output";
-#endif
+    const std::filesystem::path root = std::filesystem::path(binary_dir()) / "test-output";
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::filesystem::path dir = root / (std::string(info ? info->test_suite_name() : "test") + "." + name);
     std::filesystem::remove_all(dir);

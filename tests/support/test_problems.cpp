@@ -37,4 +37,7 @@ std::string shared_dir() {
     return MHBENCH_SHARED_DIR;
 }
 
+std::string source_dir() { return MHBENCH_SOURCE_DIR; }
+std::string binary_dir() { return MHBENCH_BINARY_DIR; }
+
 }  // namespace mh::test

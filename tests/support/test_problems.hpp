@@ -23,5 +23,8 @@ private:
 
 // Path to ../shared (MHBENCH_SHARED env var overrides the build-time default).
 std::string shared_dir();
+// The source tree and the build tree of this build.
+std::string source_dir();
+std::string binary_dir();
 
 }  // namespace mh::test

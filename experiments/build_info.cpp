@@ -1,0 +1,10 @@
+#include "experiments/build_info.hpp"
+
+namespace mh {
+
+const BuildInfo& build_info() noexcept {
+    static const BuildInfo info{MHBENCH_VERSION, MHBENCH_GIT_COMMIT, MHBENCH_COMPILER, MHBENCH_CXX_FLAGS};
+    return info;
+}
+
+}  // namespace mh
