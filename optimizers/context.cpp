@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <fmt/format.h>
 
 namespace mh {
@@ -22,6 +26,32 @@ std::vector<long long> default_checkpoints(long long max_fes) {
     c.erase(std::remove_if(c.begin(), c.end(), [&](long long v) { return v < 1 || v > max_fes; }), c.end());
     return c;
 }
+
+namespace {
+
+// min(start, v[0], ..., v[n-1]) under `a < b ? a : b`: a NaN never becomes the
+// minimum. Two-lane SSE2 (MINPD has exactly these semantics) with a scalar tail.
+double segment_min(const double* v, std::size_t n, double start) noexcept {
+    std::size_t i = 0;
+    double m = start;
+#if defined(__SSE2__)
+    if (n >= 4) {
+        __m128d a = _mm_set1_pd(start), b = a;
+        for (; i + 4 <= n; i += 4) {
+            a = _mm_min_pd(_mm_loadu_pd(v + i), a);
+            b = _mm_min_pd(_mm_loadu_pd(v + i + 2), b);
+        }
+        alignas(16) double lanes[4];
+        _mm_store_pd(lanes, a);
+        _mm_store_pd(lanes + 2, b);
+        for (double l : lanes) m = l < m ? l : m;
+    }
+#endif
+    for (; i < n; ++i) m = v[i] < m ? v[i] : m;
+    return m;
+}
+
+}  // namespace
 
 EvalContext::EvalContext(const Problem& problem, std::uint64_t seed, Options options)
     : problem_(problem), rng_(seed), options_(std::move(options)),
@@ -78,32 +108,38 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
     if (exhausted()) throw BudgetExhausted{};
     const std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(remaining()));
     problem_.evaluate_batch(xs.first(k * d), out.first(k));
-    if (observers_.empty()) {
-        // The loop of record() with the next checkpoint and the options held
-        // in locals (the same bookkeeping, in the same order).
+    if (observers_.empty() && !options_.record_improvements) {
+        // The bookkeeping of record() per segment between checkpoints: the
+        // segment's minimum (NaN never wins), then the first point that
+        // attains it. Same best value, index and trace as point by point.
         const auto& cps = options_.checkpoints;
-        const bool improvements = options_.record_improvements;
-        long long next_cp = next_checkpoint_ < cps.size() ? cps[next_checkpoint_] : -1;
-        long long used = used_;
-        double best = best_value_;
-        for (std::size_t i = 0; i < k; ++i) {
-            ++used;
-            const double f = out[i];
-            if (f < best) {
-                best = f;
-                best_index_ = used;
-                best_point_.assign(xs.begin() + static_cast<std::ptrdiff_t>(i * d),
-                                   xs.begin() + static_cast<std::ptrdiff_t>(i * d + d));
-                if (improvements) improvements_.push_back({used, f - optimum_});
+        std::size_t i = 0;
+        while (i < k) {
+            std::size_t end = k;
+            bool at_checkpoint = false;
+            if (next_checkpoint_ < cps.size()) {
+                const auto to_cp = static_cast<unsigned long long>(cps[next_checkpoint_] - used_);
+                if (to_cp <= k - i) {
+                    end = i + static_cast<std::size_t>(to_cp);
+                    at_checkpoint = true;
+                }
             }
-            if (used == next_cp) {
-                trace_.push_back({used, best - optimum_});
+            const double m = segment_min(out.data() + i, end - i, best_value_);
+            if (m < best_value_) {
+                std::size_t j = i;
+                while (!(out[j] == m)) ++j;  // the earliest point with the minimum value
+                best_value_ = out[j];
+                best_index_ = used_ + static_cast<long long>(j - i) + 1;
+                best_point_.assign(xs.begin() + static_cast<std::ptrdiff_t>(j * d),
+                                   xs.begin() + static_cast<std::ptrdiff_t>(j * d + d));
+            }
+            used_ += static_cast<long long>(end - i);
+            if (at_checkpoint) {
+                trace_.push_back({used_, best_value_ - optimum_});
                 ++next_checkpoint_;
-                next_cp = next_checkpoint_ < cps.size() ? cps[next_checkpoint_] : -1;
             }
+            i = end;
         }
-        used_ = used;
-        best_value_ = best;
     } else {
         for (std::size_t i = 0; i < k; ++i) record(xs.subspan(i * d, d), out[i]);
     }
