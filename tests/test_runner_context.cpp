@@ -79,3 +79,42 @@ TEST(ContextFastPath, SameBookkeepingAsTheObservedPath) {
 }
 
 }  // namespace
+
+TEST(ContextFastPath, LongBatchesWithTiesNaNAndSignedZerosMatchTheObservedPath) {
+    // Values from a small set so that ties are frequent, with NaN and both zeros.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double pool[] = {nan, 0.0, -0.0, 1.0, 2.0, -1.0, -1.0, 3.0, nan, -2.0};
+    const FirstCoordinate p;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        mh::Rng r(seed);
+        const long long max_fes = 3000;
+        std::vector<long long> cps;
+        for (long long c = 1; c <= max_fes; c += 1 + static_cast<long long>(r.below(97))) cps.push_back(c);
+        mh::EvalContext::Options o{.max_fes = max_fes, .population = 4, .checkpoints = cps};
+        mh::EvalContext fast(p, 3, o), slow(p, 3, o);
+        Nop nop;
+        slow.add_observer(&nop);
+        long long at = 0;
+        while (!fast.exhausted()) {
+            const std::size_t n = 1 + r.below(300);
+            std::vector<double> xs;
+            for (std::size_t i = 0; i < n; ++i) {
+                // later values are more negative now and then, so the best keeps improving
+                xs.push_back(pool[r.below(10)] - static_cast<double>(r.below(4) == 0 ? at / 500 : 0));
+                xs.push_back(static_cast<double>(at + static_cast<long long>(i)));
+            }
+            std::vector<double> out_fast(n), out_slow(n);
+            ASSERT_EQ(fast.evaluate_batch(xs, out_fast), slow.evaluate_batch(xs, out_slow));
+            at += static_cast<long long>(n);
+        }
+        EXPECT_EQ(fast.best_index(), slow.best_index()) << seed;
+        EXPECT_EQ(std::signbit(fast.best_value()), std::signbit(slow.best_value())) << seed;
+        EXPECT_EQ(fast.best_value(), slow.best_value()) << seed;
+        EXPECT_EQ(fast.best_point()[1], slow.best_point()[1]) << seed;
+        ASSERT_EQ(fast.trace().size(), slow.trace().size());
+        for (std::size_t k = 0; k < fast.trace().size(); ++k) {
+            EXPECT_EQ(fast.trace()[k].fes, slow.trace()[k].fes);
+            EXPECT_EQ(fast.trace()[k].best_error, slow.trace()[k].best_error) << seed << " at " << k;
+        }
+    }
+}
