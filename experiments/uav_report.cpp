@@ -63,6 +63,21 @@ std::string reason_text(const FlightResult& f) {
     return "";
 }
 
+}  // namespace
+
+std::string csv_field(std::string_view text) {
+    if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    out += '"';
+    return out;
+}
+
+namespace {
+
 void summary_header(std::string& s) {
     s += "scenario,algorithm,uav_id,mission,status,reason,steps,offender,N,L,final_distance,min_terrain_clearance,"
          "min_obstacle_clearance,min_uav_clearance,out_of_bounds_steps,steps_C2,steps_C3,steps_C4,steps_C5,steps_C6\n";
@@ -71,7 +86,7 @@ void summary_header(std::string& s) {
 void summary_row(std::string& s, const std::string& scen, const FlightRecord& r) {
     const FlightResult& f = r.flight;
     s += fmt::format("{},{},{},{},{},{},{},{},{},{:.6f},{:.6f},{},{},{},{},{},{},{},{},{}\n", scen, r.algorithm,
-                     f.id, f.mission, to_string(f.status), reason_text(f), f.steps, f.offender, f.steps, f.length,
+                     f.id, f.mission, to_string(f.status), csv_field(reason_text(f)), f.steps, csv_field(f.offender), f.steps, f.length,
                      f.final_distance, fmt_clear(f.min_terrain_clearance), fmt_clear(f.min_obstacle_clearance),
                      fmt_clear(f.min_uav_clearance), f.out_of_bounds_steps, f.penalised_steps[0], f.penalised_steps[1],
                      f.penalised_steps[2], f.penalised_steps[3], f.penalised_steps[4]);

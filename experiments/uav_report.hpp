@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,10 @@ nlohmann::json pursuit_to_json(const std::string& algorithm, std::uint64_t seed,
                                const SimulationResult& r);
 
 // Writes every output of section 8 from the run-log records (any order).
+// A CSV field (RFC 4180): quoted, with doubled quotes, when it holds a comma,
+// a quote or a line break (offenders such as "cell:12,40" do); as is otherwise.
+std::string csv_field(std::string_view text);
+
 void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<nlohmann::json>& records,
                        const std::filesystem::path& out);
 

@@ -290,3 +290,13 @@ TEST(UavPursuit, PassCriteria) {
 
 }  // namespace
 }  // namespace mh::uav
+
+namespace {
+TEST(UavCsv, FieldsWithCommasOrQuotesAreQuoted) {
+    EXPECT_EQ(mh::uav::csv_field("obstacle:4"), "obstacle:4");
+    EXPECT_EQ(mh::uav::csv_field(""), "");
+    EXPECT_EQ(mh::uav::csv_field("cell:12,40"), "\"cell:12,40\"");
+    EXPECT_EQ(mh::uav::csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+    EXPECT_EQ(mh::uav::csv_field("a\nb"), "\"a\nb\"");
+}
+}  // namespace
