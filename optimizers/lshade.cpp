@@ -76,10 +76,7 @@ void Lshade::minimise(EvalContext& ctx) {
     const long long max_fes = ctx.max_fes();
 
     // §2: the framework's N is N_init (or round(18 D), option init_population).
-    const int n_init = initial_population(init_population_, ctx.population(), dim);
-    if (n_init < std::max(4, n_min_))
-        throw std::invalid_argument(fmt::format("LSHADE: initial population {} is below N_min = {} (at least 4)",
-                                                n_init, std::max(4, n_min_)));
+    const int n_init = checked_initial_population("LSHADE", init_population_, ctx.population(), dim, n_min_);
     const auto un = static_cast<std::size_t>(n_init);
 
     // All storage is sized once, for N_init; the loop only uses prefixes.

@@ -92,10 +92,7 @@ void LshadeCnEpSin::minimise(EvalContext& ctx) {
     Rng& rng = ctx.rng();
     const long long max_fes = ctx.max_fes();
 
-    const int n_init = initial_population(init_population_, ctx.population(), dim);
-    if (n_init < std::max(4, n_min_))
-        throw std::invalid_argument(fmt::format("LSHADE_cnEpSin: initial population {} is below N_min = {} (at "
-                                                "least 4)", n_init, std::max(4, n_min_)));
+    const int n_init = checked_initial_population("LSHADE_cnEpSin", init_population_, ctx.population(), dim, n_min_);
     const auto un = static_cast<std::size_t>(n_init);
     const long long g_max = horizon(n_init, max_fes);  // §3: computed before the run
 

@@ -96,10 +96,7 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
     Rng& rng = ctx.rng();
     const long long max_fes = ctx.max_fes();
 
-    const int n_init = initial_population(init_population_, ctx.population(), dim);
-    if (n_init < std::max(4, n_min_))
-        throw std::invalid_argument(fmt::format("LSHADE_SPACMA: initial population {} is below N_min = {} (at "
-                                                "least 4)", n_init, std::max(4, n_min_)));
+    const int n_init = checked_initial_population("LSHADE_SPACMA", init_population_, ctx.population(), dim, n_min_);
     const auto un = static_cast<std::size_t>(n_init);
 
     std::vector<double> pop(un * d), fit(un), trial(un * d), ftrial(un), f_i(un), cr_i(un);

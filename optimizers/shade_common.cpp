@@ -5,6 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace mh::shade {
 
 ParamSpec population_rule_param() {
@@ -16,6 +18,15 @@ ParamSpec population_rule_param() {
 int initial_population(const std::string& rule, int framework_population, int dim) {
     if (rule == "18D") return round_int(18.0 * dim);
     return framework_population;
+}
+
+int checked_initial_population(const char* algorithm, const std::string& rule, int framework_population, int dim,
+                               int n_min) {
+    const int n_init = initial_population(rule, framework_population, dim);
+    if (n_init < std::max(4, n_min))
+        throw std::invalid_argument(fmt::format("{}: initial population {} is below N_min = {} (at least 4)", algorithm,
+                                                n_init, std::max(4, n_min)));
+    return n_init;
 }
 
 int lpsr_planned_size(int n_init, int n_min, long long max_fes, long long nfes) {

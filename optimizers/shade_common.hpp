@@ -49,6 +49,10 @@ inline int round_int(double v) { return static_cast<int>(std::round(v)); }
 // comparison, N = 100) or the reference programs' own default round(18 D).
 ParamSpec population_rule_param();
 int initial_population(const std::string& rule, int framework_population, int dim);
+// initial_population(), refused with std::invalid_argument naming `algorithm`
+// when it is below max(4, n_min).
+int checked_initial_population(const char* algorithm, const std::string& rule, int framework_population, int dim,
+                               int n_min);
 
 // N_plan(nfes) = round(((N_min - N_init) / max_fes) * nfes + N_init)  (L §3).
 int lpsr_planned_size(int n_init, int n_min, long long max_fes, long long nfes);
