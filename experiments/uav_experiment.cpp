@@ -68,7 +68,7 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
     static const std::set<std::string> common = {"kind", "name", "algorithms", "profile", "population", "evaluations",
                                                  "run_index", "trajectories", "dump_terrain", "fail_out_of_bounds",
                                                  "paper_tables", "description"};
-    static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions"};
+    static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions", "dilation_window"};
     for (const auto& [k, v] : j.items()) {
         if (common.count(k)) continue;
         if (s.kind == "uav-scenario" && scenario_only.count(k)) continue;
@@ -91,6 +91,11 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
             }
             std::sort(s.missions.begin(), s.missions.end());
             s.missions.erase(std::unique(s.missions.begin(), s.missions.end()), s.missions.end());
+        }
+        try {
+            s.dilation_window = parse_dilation_window(get_string(j, source, "dilation_window", "square"));
+        } catch (const std::exception& e) {
+            bad(source, "dilation_window", e.what());
         }
     } else {
         s.scenario = ScenarioId::Pursuit;
@@ -169,6 +174,7 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
     for (const auto& a : s.algorithms) d["algorithms"].push_back({{"label", a.label}, {"name", a.name}, {"params", a.params}});
     d["uavs_per_mission"] = s.uavs_per_mission;
     d["missions"] = s.missions;
+    if (s.kind == "uav-scenario") d["dilation_window"] = std::string(to_string(s.dilation_window));
     d["profile"] = std::string(to_string(s.profile));
     d["population"] = s.population;
     d["evaluations"] = s.evaluations;
@@ -488,7 +494,7 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     }
     write_file_atomic(study_file, study.document.dump(2) + "\n");
 
-    const World w = build_world(study.scenario);
+    const World w = build_world(study.scenario, study.dilation_window);
     std::vector<json> records = read_log(log_file);
     std::set<std::string> done;
     for (const auto& r : records)

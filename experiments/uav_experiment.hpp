@@ -41,6 +41,7 @@ struct UavStudy {
     int uavs_per_mission = 30;
     std::vector<int> missions = {1, 2, 3, 4};
     Profile profile = Profile::Paper;
+    DilationWindow dilation_window = DilationWindow::Square;  // Scenario 2's planning DGM (spec 1.6)
     int population = 30;
     long long evaluations = 900;
     int run_index = 0;

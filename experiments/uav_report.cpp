@@ -133,6 +133,7 @@ json manifest(const UavStudy& study, const World& w) {
     m["table_p"] = {{"scenario", p.name},
                     {"grid", p.grid},
                     {"dilation", p.dilation},
+                    {"dilation_window", std::string(to_string(p.dilation_window))},
                     {"region", {{"lo", {p.region.lo.x, p.region.lo.y, p.region.lo.z}},
                                 {"hi", {p.region.hi.x, p.region.hi.y, p.region.hi.z}}}},
                     {"radius", p.radius},

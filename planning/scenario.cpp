@@ -7,6 +7,14 @@
 
 namespace mh::uav {
 
+DilationWindow parse_dilation_window(std::string_view s) {
+    if (s == "square") return DilationWindow::Square;
+    if (s == "disc") return DilationWindow::Disc;
+    throw std::invalid_argument("'" + std::string(s) + "' is not one of square, disc");
+}
+
+std::string_view to_string(DilationWindow w) noexcept { return w == DilationWindow::Disc ? "disc" : "square"; }
+
 ScenarioParams scenario_params(ScenarioId id) {
     ScenarioParams p;
     p.id = id;
@@ -64,9 +72,10 @@ std::vector<Mission> missions(ScenarioId id) {
     }
 }
 
-World build_world(ScenarioId id) {
+World build_world(ScenarioId id, DilationWindow window) {
     World w;
     w.params = scenario_params(id);
+    w.params.dilation_window = window;
     switch (id) {
         case ScenarioId::Field: {
             auto d = std::make_shared<const Dgm>(generate_field().dgm);
@@ -79,7 +88,9 @@ World build_world(ScenarioId id) {
         case ScenarioId::Urban: {
             auto phys = std::make_shared<const Dgm>(generate_urban().physical);
             w.physical = phys;
-            w.planning = std::make_shared<const Dgm>(dilate_square(*phys, w.params.dilation));
+            w.planning = std::make_shared<const Dgm>(window == DilationWindow::Disc
+                                                         ? dilate_disc(*phys, w.params.dilation)
+                                                         : dilate_square(*phys, w.params.dilation));
             w.interference = scenario2_interference();
             break;
         }

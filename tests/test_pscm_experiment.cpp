@@ -234,6 +234,14 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
     k = j;
     k["profile"] = "fast";
     EXPECT_NE(msg(k).find("field 'profile'"), std::string::npos);
+    k = j;
+    k["dilation_window"] = "round";
+    EXPECT_NE(msg(k).find("field 'dilation_window'"), std::string::npos) << msg(k);
+    k = j;
+    k["dilation_window"] = "disc";
+    EXPECT_EQ(uav_study_from_json(k, "f.json").dilation_window, DilationWindow::Disc);
+    EXPECT_EQ(uav_study_from_json(k, "f.json").document["dilation_window"], "disc");
+    EXPECT_EQ(uav_study_from_json(j, "f.json").dilation_window, DilationWindow::Square);
     EXPECT_TRUE(is_uav_study(j));
     EXPECT_FALSE(is_uav_study({{"name", "cec"}}));
 }

@@ -2,6 +2,7 @@
 // one test UAV per mission, both scenarios, against the lower bounds of 6.6.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -73,10 +74,11 @@ TEST(UavSmoke, Scenario1AsTheSpecExpects) {
     expect_spec_smoke(w, flights);
 }
 
-// OPEN DEFECT (issue 7): the spec expects all four Scenario 2 smoke flights
-// to be REACHED; ours stall in missions 3 and 4 (docs/uav-planner.md,
-// "Failures"). Kept disabled, not loosened, until the cause is found; run it
-// with --gtest_also_run_disabled_tests.
+// The spec's expectation for Scenario 2 cannot hold in the spec's own world:
+// missions 3 and 4 run into concave corners of the section 1.6 city that are
+// fixed points of the section 3 cost (UavStall below proves one of them by
+// exhaustive search; docs/uav-planner.md, "Failures"). Kept as written, not
+// loosened, and disabled; run it with --gtest_also_run_disabled_tests.
 TEST(UavSmoke, DISABLED_Scenario2AsTheSpecExpects) {
     World w;
     const auto flights = smoke_flights(ScenarioId::Urban, w);
@@ -105,6 +107,62 @@ TEST(UavSmoke, Scenario2TodayReachesTwoAndStallsInPockets) {
         }
     }
     EXPECT_GE(reached, 2);
+}
+
+// Why Scenario 2 flights TIMEOUT: the corner where every mission-3 flight of
+// the good optimizers ends (143 of the 306 TIMEOUTs of results/uav_scenario2,
+// and the spec's stand-in random search too). The UAV has slid along the
+// dilated wall of a 39 m building (planning cells i <= 549) into the wall of a
+// 41 m building (j >= 432); the target lies at (-0.54, +0.84), into the
+// corner. Exhaustive search over the decision box shows the corner is a fixed
+// point of the spec's cost: the cheapest plan is a vertical hop of minimum
+// length with no penalty, and every plan that makes progress toward the
+// target puts balls less than H_safe above a roof (thousands of Punish). A
+// one-step planner can leave only by climbing 20 m, which C1 never rewards.
+TEST(UavStall, CornerOfScenario2Mission3IsAFixedPointOfTheCost) {
+    const World w = build_world(ScenarioId::Urban);
+    const Mission m = missions(ScenarioId::Urban)[2];
+    // The waypoint of SiMIDCS T.3 at step 200 (bits from its run log).
+    const Vec3 p{549.0000002260089, 430.9999958419444, 38.04331790614829};
+    const Dgm& plan = *w.planning;
+    EXPECT_EQ(plan.height(p.x, p.y), 0);             // the UAV's own cell (550, 431) is open
+    EXPECT_NEAR(plan.at(549, 431), 39.0, 1.0);       // one cell to -x: the 39 m building, dilated
+    EXPECT_NEAR(plan.at(550, 432), 41.0, 1.0);       // one cell to +y: the 41 m building, dilated
+    EXPECT_EQ(w.physical->at(547, 431), 0);          // physically the street is still open ...
+    EXPECT_GT(w.physical->at(544, 431), 38.0);       // ... up to the buildings themselves
+    EXPECT_GT(w.physical->at(550, 437), 40.0);
+
+    PlanContext c;
+    c.position = p;
+    c.start = m.start;
+    c.target = m.end;
+    c.radius = w.params.radius;
+    const LocalPathCost f("stall", plan, w.cylinders, w.params.region, c, w.params.cost);
+    const Vec3 to_target = m.end - p;
+    const double dh = norm_h(to_target);
+    double best = kNoClearance, best_progress = kNoClearance;
+    std::array<double, 3> arg{};
+    for (int il = 0; il <= 16; ++il)
+        for (int it = 0; it <= 90; ++it)
+            for (int ip = -90; ip <= 90; ++ip) {
+                const std::array<double, 3> x{2.0 + 0.5 * il, it * kPi / 90, ip * kPi / 90};
+                const double v = f.evaluate(x);
+                const Vec3 d = f.displacement_of(x);
+                const double progress = (d.x * to_target.x + d.y * to_target.y) / dh;
+                if (v < best) best = v, arg = x;
+                if (progress >= 0.05) best_progress = std::min(best_progress, v);
+            }
+    EXPECT_EQ(arg[0], 2.0);  // a hop of minimum length ...
+    EXPECT_LT(norm_h(f.displacement_of(arg)), 1e-12) << arg[1] << " " << arg[2];  // ... straight up or down
+    const CostTerms t = f.terms(arg);
+    EXPECT_EQ(t.c2 + t.c3 + t.c4 + t.c5 + t.c6, 0.0);
+    // C1 of the hop from the formula (spec 3.1): |Delta| + w_k(P' - E).
+    const Vec3 e = f.displacement_of(arg) + p - m.end;
+    const double k = 1 + std::sqrt(norm(e) / norm(m.end - m.start));
+    EXPECT_NEAR(t.c1, 2.0 + std::sqrt(k * k * (e.x * e.x + e.y * e.y) + e.z * e.z), 1e-9);
+    // Every plan with 5 cm of progress toward the target costs more than
+    // 1000 Punish above the hop.
+    EXPECT_GT(best_progress - best, 1000 * w.params.cost.punish) << best_progress << " vs " << best;
 }
 
 }  // namespace

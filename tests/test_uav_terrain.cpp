@@ -218,6 +218,23 @@ TEST(UavUrbanTerrain, Seed8Conformance) {
     }
 }
 
+TEST(UavUrbanTerrain, WorldsPlanOnTheChosenDilationWindow) {
+    const World sq = build_world(ScenarioId::Urban);
+    const World disc = build_world(ScenarioId::Urban, DilationWindow::Disc);
+    EXPECT_EQ(sq.params.dilation_window, DilationWindow::Square);
+    EXPECT_EQ(disc.params.dilation_window, DilationWindow::Disc);
+    EXPECT_EQ(*sq.physical, *disc.physical);
+    EXPECT_EQ(*sq.planning, dilate_square(*sq.physical, 5));
+    EXPECT_EQ(*disc.planning, dilate_disc(*disc.physical, 5));
+    EXPECT_NE(*disc.planning, *sq.planning);  // the disc leaves the window's corners out
+    for (const auto& m : missions(ScenarioId::Urban)) {
+        EXPECT_EQ(disc.planning->height(m.start.x, m.start.y), 0) << m.index;
+        EXPECT_EQ(disc.planning->height(m.end.x, m.end.y), 0) << m.index;
+    }
+    EXPECT_EQ(parse_dilation_window("disc"), DilationWindow::Disc);
+    EXPECT_THROW(parse_dilation_window("round"), std::invalid_argument);
+}
+
 TEST(UavScenario, TablePAndMissions) {
     const auto s1 = scenario_params(ScenarioId::Field);
     EXPECT_EQ(s1.region.lo, (Vec3{1, 1, 0}));
