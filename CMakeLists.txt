@@ -55,13 +55,14 @@ if(MHBENCH_SANITIZE)
   target_link_options(mh_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Version and git commit, recorded in every report.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE MHBENCH_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MHBENCH_GIT_COMMIT)
-  set(MHBENCH_GIT_COMMIT "unknown")
-endif()
+# Version and git commit, recorded in every report. The commit is read at
+# every build, not at configure time, so reports name the code that made them.
+set(MHBENCH_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(mh_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${MHBENCH_GENERATED_DIR}/git_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${MHBENCH_GENERATED_DIR}/git_commit.hpp
+  COMMENT "Reading the git commit" VERBATIM)
 
 # Each folder is an OBJECT library. Optimizers (and problem suites) register
 # themselves through static initialisers, so their object files must be linked

@@ -1,5 +1,7 @@
 #include "experiments/build_info.hpp"
 
+#include "git_commit.hpp"  // generated at build time (cmake/git_commit.cmake)
+
 namespace mh {
 
 const BuildInfo& build_info() noexcept {

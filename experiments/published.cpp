@@ -2,6 +2,7 @@
 #include "experiments/published.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -224,18 +225,28 @@ nlohmann::json comparison_json(const Comparison& c) {
 }
 
 ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::filesystem::path& table_file,
-                                   const std::string& map_text, double alpha) {
+                                   const std::string& map_text, double alpha, const std::string& name) {
     const Report report = read_report(dir);
     const PublishedTable table = read_published_table(table_file);
     const Comparison c = compare_with_published(report, table, parse_label_map(map_text), alpha);
     const std::filesystem::path root = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
     ComparisonOutputs out;
     out.markdown = comparison_markdown(c);
-    out.markdown_file = root / "comparison.md";
-    out.json_file = root / "comparison.json";
+    out.markdown_file = root / (name + ".md");
+    out.json_file = root / (name + ".json");
     write_file_atomic(out.markdown_file, out.markdown);
     write_file_atomic(out.json_file, comparison_json(c).dump(1) + "\n");
     return out;
+}
+
+std::optional<std::filesystem::path> locate_published_table(const std::string& given) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(given, ec)) return std::filesystem::path(given);
+    if (const char* shared = std::getenv("MHBENCH_SHARED")) {
+        const auto f = std::filesystem::path(shared) / "paper" / std::filesystem::path(given).filename();
+        if (std::filesystem::is_regular_file(f, ec)) return f;
+    }
+    return std::nullopt;
 }
 
 }  // namespace mh::analysis

@@ -54,8 +54,13 @@ struct ComparisonOutputs {
     std::string markdown;
     std::filesystem::path markdown_file, json_file;
 };
-// Reads DIR/report.json and the table, compares, writes DIR/comparison.md and DIR/comparison.json.
+// Reads DIR/report.json and the table, compares, writes DIR/NAME.md and DIR/NAME.json.
 ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::filesystem::path& table_file,
-                                   const std::string& map_text, double alpha);
+                                   const std::string& map_text, double alpha, const std::string& name = "comparison");
+
+// Where a study's published table is: the path as given (relative to the
+// working directory), else, if MHBENCH_SHARED is set, the file of the same
+// name under $MHBENCH_SHARED/paper/. Empty when neither exists.
+std::optional<std::filesystem::path> locate_published_table(const std::string& given);
 
 }  // namespace mh::analysis

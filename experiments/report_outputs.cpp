@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/output_files.hpp"
+#include "experiments/published.hpp"
 #include "experiments/report_reader.hpp"
 #include "experiments/study_statistics.hpp"
 #include "experiments/tables.hpp"
@@ -64,6 +65,19 @@ ReportOutputs write_report_outputs(const std::filesystem::path& dir, const Repor
         out.files.insert(out.files.end(), f.images.begin(), f.images.end());
         out.figure_message = f.message;
     }
+    if (options.comparisons)
+        for (const auto& q : report.study.published) {
+            const auto table = locate_published_table(q.table);
+            if (!table) {
+                out.notes.push_back(fmt::format("comparison '{}' skipped: published table {} not found (give the path "
+                                                "from the working directory, or set MHBENCH_SHARED)", q.name, q.table));
+                continue;
+            }
+            const ComparisonOutputs c = write_comparison(dir, *table, q.map, q.alpha, q.name);
+            out.files.push_back(c.markdown_file);
+            out.files.push_back(c.json_file);
+            ++out.comparisons;
+        }
     return out;
 }
 

@@ -132,6 +132,17 @@ Report parse_report(const nlohmann::json& j, const std::string& source) {
     rep.study.runs = study.has("runs") ? study["runs"].integer() : 0;
     rep.study.max_fes = study.has("max_fes") ? study["max_fes"].number() : 0;
     if (study.has("reference")) rep.study.reference = study["reference"].string();
+    if (study.has("published")) {
+        const JsonField pub = study["published"];
+        for (std::size_t i = 0; i < pub.size(); ++i) {
+            PublishedRequest q;
+            q.table = pub[i]["table"].string();
+            if (pub[i].has("map")) q.map = pub[i]["map"].string();
+            if (pub[i].has("alpha")) q.alpha = pub[i]["alpha"].number();
+            if (pub[i].has("name")) q.name = pub[i]["name"].string();
+            rep.study.published.push_back(std::move(q));
+        }
+    }
 
     const JsonField results = top["results"];
     for (std::size_t i = 0; i < results.size(); ++i) {

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "experiments/study.hpp"
+
 namespace mh::analysis {
 
 struct RunRecord {
@@ -54,6 +56,7 @@ struct StudyInfo {
     int runs = 0;
     double max_fes = 0;
     std::optional<std::string> reference;
+    std::vector<PublishedRequest> published;  // the study's "published" comparisons (docs/studies.md)
 };
 
 struct Report {

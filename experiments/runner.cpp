@@ -175,7 +175,7 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     const auto study_file = dir / "study.json";
     const auto log_file = dir / "runs.jsonl";
     const auto report_file = dir / "report.json";
-    const json wanted = study_to_json(study);
+    const json wanted = study_identity(study);
     bool write_study = true;
     if (fs::exists(study_file) || fs::exists(log_file)) {
         std::string why;
@@ -183,7 +183,7 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
             why = "it has a run log but no study.json";
         } else {
             try {
-                if (study_to_json(read_study_dir(dir)) == wanted) write_study = false;
+                if (study_identity(read_study_dir(dir)) == wanted) write_study = false;
                 else why = fmt::format("it holds another study ({})", study_file.string());
             } catch (const std::exception& e) {
                 why = e.what();
@@ -206,7 +206,9 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
             fs::remove(report_file);
         }
     }
-    if (write_study) write_file_atomic(study_file, wanted.dump(2) + "\n");
+    // The full study (its analysis settings may have changed; its identity has not).
+    if (write_study || study_to_json(read_study_dir(dir)) != study_to_json(study))
+        write_file_atomic(study_file, study_to_json(study).dump(2) + "\n");
 
     // What is done already.
     const auto contents = read_run_log(log_file);
@@ -303,12 +305,12 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
 MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& out, int threads_for_environment) {
     if (inputs.empty()) throw std::invalid_argument("merge: no input directories");
     const Study study = read_study_dir(inputs.front());
-    const json wanted = study_to_json(study);
+    const json wanted = study_identity(study);
     std::vector<RunRecord> all;
     for (const auto& dir : inputs) {
         if (fs::exists(out) && fs::exists(dir) && fs::equivalent(dir, out))
             throw std::invalid_argument(fmt::format("merge: the output {} is one of the inputs", out.string()));
-        if (study_to_json(read_study_dir(dir)) != wanted)
+        if (study_identity(read_study_dir(dir)) != wanted)
             throw std::runtime_error(fmt::format("merge: {} holds a different study than {} (study.json differs)",
                                                  dir.string(), inputs.front().string()));
         auto contents = read_run_log(dir / "runs.jsonl");
@@ -331,11 +333,11 @@ MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& 
                                              expand_tasks(study).size(), list_some(check.missing)));
     fs::create_directories(out);
     const DirLock lock(out);
-    if (fs::exists(out / "study.json") && study_to_json(read_study_dir(out)) != wanted)
+    if (fs::exists(out / "study.json") && study_identity(read_study_dir(out)) != wanted)
         throw std::runtime_error(fmt::format("merge: {} holds another study", out.string()));
     std::string log;
     for (const auto& r : check.records) log += record_to_json(r).dump() + "\n";
-    write_file_atomic(out / "study.json", wanted.dump(2) + "\n");
+    write_file_atomic(out / "study.json", study_to_json(study).dump(2) + "\n");
     write_file_atomic(out / "runs.jsonl", log);
     write_file_atomic(out / "report.json",
                       build_report(study, check, collect_environment(threads_for_environment)).dump(2) + "\n");

@@ -1,6 +1,7 @@
 #include "experiments/study.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/published.hpp"
 #include "experiments/seeding.hpp"
 #include "optimizers/context.hpp"
 #include "optimizers/optimizer.hpp"
@@ -194,7 +196,7 @@ void check_label(const Reader& r, const std::string& path, const std::string& la
 
 Study parse(const json& j, const Reader& r, const std::string& default_name) {
     r.only_fields(j, "", {"name", "description", "algorithms", "problems", "runs", "max_fes", "population", "seed",
-                          "checkpoints", "record_improvements", "reference"});
+                          "checkpoints", "record_improvements", "reference", "published"});
     Study s;
     s.name = j.contains("name") ? r.text(j["name"], "name") : default_name;
     if (j.contains("description")) s.description = r.text(j["description"], "description");
@@ -365,6 +367,50 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
     } else {
         s.reference = s.algorithms.front().label;
     }
+    if (j.contains("published") && !j["published"].is_null()) {
+        const json& pub = j["published"];
+        const bool one = pub.is_object();
+        if (!one && (!pub.is_array() || pub.empty()))
+            r.fail("published", "expected an object {table, map, alpha, name} or a non-empty array of them");
+        std::set<std::string> names;
+        for (std::size_t k = 0; k < (one ? 1 : pub.size()); ++k) {
+            const std::string path = one ? std::string("published") : Reader::index("published", k);
+            const json& e = one ? pub : pub[k];
+            r.only_fields(e, path, {"table", "map", "alpha", "name"});
+            PublishedRequest q;
+            q.table = r.text(r.required(e, path, "table"), Reader::child(path, "table"));
+            if (q.table.empty()) r.fail(Reader::child(path, "table"), "must not be empty");
+            if (e.contains("map")) {
+                q.map = r.text(e["map"], Reader::child(path, "map"));
+                std::map<std::string, std::string> map;
+                try {
+                    map = analysis::parse_label_map(q.map);
+                } catch (const std::invalid_argument& err) {
+                    r.fail(Reader::child(path, "map"), err.what());
+                }
+                for (const auto& [ours, theirs] : map)
+                    if (!labels.contains(ours))
+                        r.fail(Reader::child(path, "map"), fmt::format("'{}' is not an algorithm label of the study (labels: {})",
+                                                                       ours, fmt::join(labels, ", ")));
+            }
+            if (e.contains("alpha")) {
+                q.alpha = r.real(e["alpha"], Reader::child(path, "alpha"));
+                if (!(q.alpha > 0 && q.alpha < 1)) r.fail(Reader::child(path, "alpha"), "must lie in (0, 1)");
+            }
+            if (e.contains("name")) {
+                q.name = r.text(e["name"], Reader::child(path, "name"));
+                if (q.name.empty() || !std::all_of(q.name.begin(), q.name.end(), [](char c) {
+                        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                    }))
+                    r.fail(Reader::child(path, "name"), fmt::format("'{}' is not a file stem (letters, digits, '_', '-')", q.name));
+                if (q.name == "report" || q.name == "study" || q.name == "statistics")
+                    r.fail(Reader::child(path, "name"), fmt::format("'{}' would overwrite the study's own {}.json", q.name, q.name));
+            }
+            if (!names.insert(q.name).second)
+                r.fail(Reader::child(path, "name"), fmt::format("two comparisons named '{}' (give each its own name)", q.name));
+            s.published.push_back(std::move(q));
+        }
+    }
     return s;
 }
 
@@ -414,6 +460,17 @@ nlohmann::json study_to_json(const Study& s) {
     j["checkpoints"] = s.checkpoints;
     j["record_improvements"] = s.record_improvements;
     j["reference"] = s.reference;
+    if (!s.published.empty()) {
+        j["published"] = json::array();
+        for (const auto& q : s.published)
+            j["published"].push_back({{"table", q.table}, {"map", q.map}, {"alpha", q.alpha}, {"name", q.name}});
+    }
+    return j;
+}
+
+nlohmann::json study_identity(const Study& s) {
+    json j = study_to_json(s);
+    j.erase("published");
     return j;
 }
 

@@ -32,6 +32,19 @@ struct StudyProblem {
     std::optional<std::pair<double, double>> bounds;
 };
 
+// A comparison with a published table that a study asks for (study field
+// "published", docs/studies.md): written next to the report by `mhbench run`
+// (once the study is complete), `mhbench merge` and `mhbench report`. An
+// analysis setting, not part of the study's identity (study_identity).
+struct PublishedRequest {
+    std::string table;                // the published table (JSON, docs/studies.md), path as given
+    std::string map;                  // label mapping "ours=theirs,..." (empty: labels match as they are)
+    double alpha = 0.01;              // Welch's test level
+    std::string name = "comparison";  // output files DIR/NAME.md and DIR/NAME.json
+
+    friend bool operator==(const PublishedRequest&, const PublishedRequest&) = default;
+};
+
 struct Study {
     std::string name;
     std::string description;
@@ -44,6 +57,7 @@ struct Study {
     std::vector<long long> checkpoints;  // resolved: default_checkpoints(max_fes) if not given
     bool record_improvements = false;
     std::string reference;  // an algorithm label; defaults to the first algorithm
+    std::vector<PublishedRequest> published;
 };
 
 // One run of a study: indices into the study's lists, plus its seed.
@@ -65,6 +79,9 @@ Study load_study(const std::filesystem::path& file);
 
 // The normalised study as JSON (the "study" block of report.json and DIR/study.json).
 nlohmann::json study_to_json(const Study& study);
+// What identifies the study's runs: study_to_json without the analysis
+// settings ("published"). A directory holds "the same study" when these agree.
+nlohmann::json study_identity(const Study& study);
 // The inverse of study_to_json (for DIR/study.json); throws std::invalid_argument.
 Study study_from_json(const nlohmann::json& j, const std::string& source);
 

@@ -16,6 +16,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include "experiments/uav_figures.hpp"
 #include "experiments/uav_report.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/rng.hpp"
@@ -211,6 +212,18 @@ UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRun
     const UavRunSummary s = run_uav_study(study, options);
     std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(), s.flights_total,
                 s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
+    std::fflush(stdout);
+    if (options.figures) {
+        const std::filesystem::path dir = options.out / "figures";
+        try {
+            const auto f = write_uav_figures(options.out, dir);
+            if (!f.message.empty()) std::fprintf(stderr, "mhbench: figures: %s\n", f.message.c_str());
+            std::printf("figures: %zu images under %s\n", f.images.size(), dir.string().c_str());
+        } catch (const FigureInputError& e) {
+            // e.g. "trajectories": "none": the run's outputs are complete; there is nothing to draw.
+            std::fprintf(stderr, "mhbench: no figures: %s\n", e.what());
+        }
+    }
     return s;
 }
 

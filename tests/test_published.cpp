@@ -10,6 +10,7 @@
 
 #include "experiments/published.hpp"
 #include "experiments/published_table.hpp"
+#include "experiments/report_outputs.hpp"
 #include "experiments/report_reader.hpp"
 #include "tests/support/report_fixture.hpp"
 #include "tests/support/test_problems.hpp"
@@ -214,6 +215,41 @@ TEST(Compare, WritesMarkdownAndJson) {
     EXPECT_EQ(j["counts"]["inconsistent"], 1);
     EXPECT_EQ(j["cells"][0]["verdict"], "inconsistent");
     EXPECT_NEAR(j["cells"][0]["p"].get<double>(), 0.043287912682495766, 1e-8);
+}
+
+// The comparisons a study asks for (its "published" field) are written by
+// write_report_outputs, which `mhbench run`, `merge` and `report` call.
+TEST(Compare, ReportOutputsWriteTheStudysPublishedComparisons) {
+    const auto dir = mh::test::fresh_test_dir("study-published");
+    nlohmann::json report = mh::test::make_report_json({"B", "Ours1"}, {"F1"},
+                                                       {{"B", "F1", 10, {1, 2, 3, 4}, 300, {}, {}},
+                                                        {"Ours1", "F1", 10, {0, 0, 0, 0}, 300, {}, {}}},
+                                                       std::nullopt, 4);
+    mh::test::write_text(dir / "paper.json", published_json().dump());
+    report["study"]["published"] = {{{"table", (dir / "paper.json").string()}, {"map", ""}, {"alpha", 0.05}, {"name", "comparison"}},
+                                    {{"table", (dir / "paper.json").string()}, {"map", "Ours1=Theirs1"}, {"alpha", 0.01}, {"name", "mapped"}},
+                                    {{"table", (dir / "absent.json").string()}, {"map", ""}, {"alpha", 0.01}, {"name", "lost"}}};
+    mh::test::write_text(dir / "report.json", report.dump());
+    ReportOptions o;
+    o.figures = false;
+    const ReportOutputs out = write_report_outputs(dir, o);
+    EXPECT_EQ(out.comparisons, 2);
+    // the same as compare-published by hand
+    const std::string by_hand = write_comparison(dir, dir / "paper.json", "", 0.05, "by_hand").markdown;
+    EXPECT_EQ(mh::test::read_text(dir / "comparison.md"), by_hand);
+    const nlohmann::json mapped = nlohmann::json::parse(mh::test::read_text(dir / "mapped.json"));
+    bool seen = false;
+    for (const auto& c : mapped["cells"])
+        if (c["published_algorithm"] == "Theirs1" && c["function"] == "F1") {
+            seen = true;
+            EXPECT_EQ(c["our_algorithm"], "Ours1");
+        }
+    EXPECT_TRUE(seen) << mapped.dump(1);
+    EXPECT_FALSE(std::filesystem::exists(dir / "lost.md"));
+    ASSERT_EQ(out.notes.size(), 1u);
+    EXPECT_NE(out.notes[0].find("comparison 'lost' skipped: published table"), std::string::npos) << out.notes[0];
+    o.comparisons = false;
+    EXPECT_EQ(write_report_outputs(dir, o).comparisons, 0);
 }
 
 }  // namespace

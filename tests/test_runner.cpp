@@ -349,6 +349,18 @@ TEST(Binary, ConcurrentShardProcessesMergeToTheUnshardedReport) {
     EXPECT_NE(merged.text.find("merged 60 runs from 3 directories"), std::string::npos) << merged.text;
     const json a = results_only(load(dir / "whole" / "report.json"));
     EXPECT_EQ(a["results"].size(), 2u * 3u * 2u);  // 2 labels x 3 functions x 2 dimensions
+    // one command: a complete run (or merge) also writes what `mhbench report` writes
+    for (const char* d : {"whole", "merged"}) {
+        EXPECT_TRUE(fs::exists(dir / d / "tables" / "mean_D2.md")) << d;
+        EXPECT_TRUE(fs::exists(dir / d / "statistics.json")) << d;
+        EXPECT_TRUE(fs::exists(dir / d / "figures")) << d;
+    }
+    EXPECT_FALSE(fs::exists(dir / "s0" / "tables"));  // an incomplete shard has no report
+    const auto bare = shell(kBinary + " run " + study + " --no-report --threads 2 --out " + (dir / "bare").string());
+    ASSERT_EQ(bare.code, 0) << bare.text;
+    EXPECT_TRUE(fs::exists(dir / "bare" / "report.json"));
+    EXPECT_FALSE(fs::exists(dir / "bare" / "tables"));
+    EXPECT_FALSE(fs::exists(dir / "bare" / "statistics.json"));
     EXPECT_EQ(results_only(load(dir / "merged" / "report.json")), a);
 
     // the same study resumed (the stored one, no study given): nothing to do

@@ -95,6 +95,46 @@ TEST(Study, ParsesAndNormalises) {
     EXPECT_TRUE(j["problems"][0]["bounds"].is_null());
 }
 
+TEST(Study, PublishedComparisonsAreReadCheckedAndNotPartOfTheIdentity) {
+    auto with = [](const std::string& published) {
+        std::string text = kStudy;
+        text.insert(text.rfind('}'), ",\n  \"published\": " + published + "\n");
+        return text;
+    };
+    const Study plain = mh::parse_study(kStudy, "t.json");
+    EXPECT_TRUE(plain.published.empty());
+    const Study one = mh::parse_study(with(R"({"table": "paper/t2.json"})"), "t.json");
+    ASSERT_EQ(one.published.size(), 1u);
+    EXPECT_EQ(one.published[0], (mh::PublishedRequest{"paper/t2.json", "", 0.01, "comparison"}));
+    const Study two = mh::parse_study(
+        with(R"([{"table": "a.json"}, {"table": "a.json", "map": "Hill-big=Hill", "alpha": 0.05, "name": "variants"}])"),
+        "t.json");
+    ASSERT_EQ(two.published.size(), 2u);
+    EXPECT_EQ(two.published[1], (mh::PublishedRequest{"a.json", "Hill-big=Hill", 0.05, "variants"}));
+    // study.json keeps them; the identity (what a directory's runs belong to) does not
+    const auto j = mh::study_to_json(two);
+    EXPECT_EQ(mh::study_from_json(j, "study.json").published, two.published);
+    EXPECT_EQ(mh::study_identity(two), mh::study_identity(plain));
+    EXPECT_NE(j, mh::study_to_json(plain));
+    EXPECT_FALSE(mh::study_identity(two).contains("published"));
+
+    auto parse = [&](const std::string& published) {
+        const std::string text = with(published);
+        return [text] { (void)mh::parse_study(text, "bad.json"); };
+    };
+    expect_error(parse(R"({"map": "x=y"})"), {"bad.json:", "field 'published.table': missing (required)"});
+    expect_error(parse(R"([])"), {"field 'published': expected an object"});
+    expect_error(parse(R"({"table": "a.json", "tabel": 1})"), {"published.tabel", "did you mean 'table'?"});
+    expect_error(parse(R"({"table": "a.json", "map": "Nobody=X"})"),
+                 {"field 'published.map'", "'Nobody' is not an algorithm label of the study"});
+    expect_error(parse(R"({"table": "a.json", "map": "Hill-big"})"), {"field 'published.map'", "not of the form ours=theirs"});
+    expect_error(parse(R"({"table": "a.json", "alpha": 1.5})"), {"field 'published.alpha': must lie in (0, 1)"});
+    expect_error(parse(R"({"table": "a.json", "name": "../x"})"), {"field 'published.name'", "is not a file stem"});
+    expect_error(parse(R"({"table": "a.json", "name": "report"})"), {"field 'published.name'", "would overwrite"});
+    expect_error(parse(R"([{"table": "a.json"}, {"table": "b.json"}])"),
+                 {"field 'published[1].name'", "two comparisons named 'comparison'"});
+}
+
 TEST(Study, TasksAreOrderedAndSeededByIdentity) {
     const Study s = mh::parse_study(kStudy, "t.json");
     const auto tasks = mh::expand_tasks(s);

@@ -17,6 +17,7 @@ struct ReportArgs {
     std::string baseline;
     std::string formats = "md,csv,tex";
     bool no_figures = false;
+    bool no_comparisons = false;
     bool transpose = false;
     double alpha = 0.05;
 };
@@ -33,6 +34,7 @@ void setup(CLI::App& app) {
     report->add_option("--baseline", ra->baseline, "Algorithm label the others are tested against (default: the study's reference)");
     report->add_option("--format", ra->formats, "Table formats, comma-separated: md, csv, tex")->capture_default_str();
     report->add_flag("--no-figures", ra->no_figures, "Write no figures");
+    report->add_flag("--no-comparisons", ra->no_comparisons, "Skip the study's published comparisons");
     report->add_flag("--transpose", ra->transpose, "Problems as rows (default: algorithms as rows, as in the paper)");
     report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(CLI::Range(0.0, 1.0));
     report->callback([ra] {
@@ -40,12 +42,14 @@ void setup(CLI::App& app) {
         if (!ra->baseline.empty()) o.baseline = ra->baseline;
         o.formats = analysis::parse_formats(ra->formats);
         o.figures = !ra->no_figures;
+        o.comparisons = !ra->no_comparisons;
         o.transposed = ra->transpose;
         o.alpha = ra->alpha;
         const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
         fmt::print("{}", out.markdown);
         std::fflush(stdout);
         if (!out.figure_message.empty()) fmt::print(stderr, "mhbench: figures: {}\n", out.figure_message);
+        for (const auto& n : out.notes) fmt::print(stderr, "mhbench: {}\n", n);
         fmt::print(stderr, "mhbench: wrote {} files under {}\n", out.files.size(), ra->dir);
     });
 

@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/report_outputs.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/study.hpp"
 #include "experiments/uav_experiment.hpp"
@@ -26,6 +27,7 @@ struct RunArgs {
     bool force = false;
     bool no_progress = false;
     bool dry_run = false;
+    bool no_report = false;
     std::string data_dir;
     // a quick study from flags
     std::vector<std::string> algorithms, problems;
@@ -43,7 +45,18 @@ struct RunArgs {
 struct MergeArgs {
     std::vector<std::string> inputs;
     std::string out;
+    bool no_report = false;
 };
+
+// Tables, statistics, figures and the study's published comparisons of a
+// complete study directory (what `mhbench report DIR` writes).
+void write_report(const std::string& dir) {
+    const analysis::ReportOutputs out = analysis::write_report_outputs(dir, {});
+    if (!out.figure_message.empty()) fmt::print(stderr, "mhbench: figures: {}\n", out.figure_message);
+    for (const auto& n : out.notes) fmt::print(stderr, "mhbench: {}\n", n);
+    fmt::print("report: {} files (tables, statistics, figures{}) under {}\n", out.files.size(),
+               out.comparisons > 0 ? ", comparisons" : "", dir);
+}
 
 // The flags as a study document, so it goes through the same validation as a file.
 Study study_from_flags(const RunArgs& a) {
@@ -104,6 +117,8 @@ void setup(CLI::App& app) {
     run->add_flag("--force", r.force, "Run into a directory that holds another study (its run log is set aside)");
     run->add_flag("--no-progress", r.no_progress, "No progress line on stderr");
     run->add_flag("--dry-run", r.dry_run, "Validate the study and list the selected tasks; run nothing");
+    run->add_flag("--no-report", r.no_report,
+                  "Only the runs and report.json: no tables, statistics, figures or comparisons (UAV studies: no figures)");
     run->add_option("--data-dir", r.data_dir, "Problem suite data (e.g. the CEC2022 files)");
     auto* g = run->add_option_group("quick study", "A study from flags instead of a file");
     g->add_option("--algorithms", r.algorithms, "Registered names, comma-separated; NAME:key=value:... for a variant")->delimiter(',');
@@ -132,7 +147,7 @@ void setup(CLI::App& app) {
             }
             if (r.out.empty()) throw std::invalid_argument("run: --out DIR is required");
             mh::uav::run_uav_study_file(r.study_file, {.out = r.out, .threads = r.threads, .progress = !r.no_progress,
-                                                       .force = r.force});
+                                                       .force = r.force, .figures = !r.no_report});
             return;
         }
         Study study;
@@ -166,12 +181,15 @@ void setup(CLI::App& app) {
         fmt::print("{}: {} runs selected, {} already done, {} run now; {}\n", study.name, s.selected, s.skipped, s.ran,
                    s.report_written ? fmt::format("report {}", (std::filesystem::path(r.out) / "report.json").string())
                                     : fmt::format("{} runs of the study still missing", s.missing));
+        std::fflush(stdout);
+        if (s.report_written && !r.no_report) write_report(r.out);
     });
 
     static MergeArgs m;
     auto* merge = app.add_subcommand("merge", "Combine the run logs of shard directories into one report");
     merge->add_option("dirs", m.inputs, "Shard output directories of one study")->required();
     merge->add_option("--out", m.out, "Output directory")->required();
+    merge->add_flag("--no-report", m.no_report, "Only report.json: no tables, statistics, figures or comparisons");
     merge->callback([] {
         std::vector<std::filesystem::path> in(m.inputs.begin(), m.inputs.end());
         const auto s = merge_studies(in, m.out);
@@ -180,6 +198,8 @@ void setup(CLI::App& app) {
                          s.duplicates.size(), fmt::format("{}", fmt::join(s.duplicates, ", ")).c_str());
         fmt::print("merged {} runs from {} directories into {}\n", s.records, in.size(),
                    (std::filesystem::path(m.out) / "report.json").string());
+        std::fflush(stdout);
+        if (!m.no_report) write_report(m.out);
     });
 }
 

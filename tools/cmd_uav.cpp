@@ -17,7 +17,7 @@ namespace {
 struct UavArgs {
     std::string file, out, paper_tables, trajectories;
     int threads = 0;
-    bool force = false, no_progress = false;
+    bool force = false, no_progress = false, no_figures = false;
 };
 
 struct FigureArgs {
@@ -39,10 +39,11 @@ void setup(CLI::App& app) {
                     "Override the study's trajectories: all, none or comma-separated algorithm labels");
     run->add_flag("--force", a.force, "Run into a directory that holds another study (its log is set aside)");
     run->add_flag("--no-progress", a.no_progress, "No line per finished flight on stderr");
+    run->add_flag("--no-figures", a.no_figures, "Write the outputs only, not the figures (`mhbench uav figures DIR` draws them)");
     run->callback([] {
         mh::uav::run_uav_study_file(a.file, {.out = a.out, .threads = a.threads, .progress = !a.no_progress,
                                              .force = a.force, .paper_tables = a.paper_tables,
-                                             .trajectories = a.trajectories});
+                                             .trajectories = a.trajectories, .figures = !a.no_figures});
     });
 
     static FigureArgs f;
