@@ -12,6 +12,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "experiments/output_files.hpp"
@@ -476,23 +477,30 @@ FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, co
     return f;
 }
 
-void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioId id, const UavFigureOptions& options,
-                      std::vector<FigureFiles>& figures, std::string& terrain_out, const std::string& source) {
+ScenarioContext scenario_context(ScenarioId id, const UavFigureOptions& options) {
     ScenarioContext c;
     c.params = scenario_params(id);
     c.missions = missions(id);
     if (id == ScenarioId::Field) c.cylinders = scenario1_cylinders();
-    c.data = &data;
-    c.source = source;
+    c.terrain_step = options.terrain_step > 0 ? options.terrain_step : (id == ScenarioId::Field ? 4 : 5);
+    return c;
+}
+
+// The checks of trajectories.csv before the terrain is loaded or built.
+void check_trajectories(const ScenarioContext& c, const TrajectoryData& data, const std::string& source) {
     for (const Track& t : data.tracks)
         if (t.planned && !find_mission(c.missions, t.mission))
             throw FigureInputError(fmt::format("{}: UAV {} ({}): mission {} is not a mission of {} (1..4)", source, t.uav_id, t.algorithm,
                                                t.mission, data.scenario));
+    if (data.algorithms().empty()) throw FigureInputError(fmt::format("{}: no planned UAV rows (run with --trajectories all)", source));
+}
+
+// The trajectory figures of a scenario directory (c without data; checked by check_trajectories).
+void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioContext c, const Terrain& terrain,
+                      std::vector<FigureFiles>& figures, const std::string& source) {
+    c.data = &data;
+    c.source = source;
     const std::vector<std::string> algs = data.algorithms();
-    if (algs.empty()) throw FigureInputError(fmt::format("{}: no planned UAV rows (run with --trajectories all)", source));
-    const Terrain terrain = load_terrain(dir, id);
-    c.terrain_step = options.terrain_step > 0 ? options.terrain_step : (id == ScenarioId::Field ? 4 : 5);
-    terrain_out = terrain_dat(terrain.physical, c.terrain_step);
     const double h_safe = manifest_h_safe(dir, c.params.cost.h_safe);
     const auto trails = interference_of(data);
 
@@ -515,6 +523,102 @@ void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioI
     figures.push_back(view3d(c, algs.front(), first4, zmax));
     figures.push_back(altitude_cutaway(c, algs));
     for (const auto& a : algs) figures.push_back(terrain_profile(c, a, terrain.planning, h_safe));
+}
+
+// Distinct colours for the algorithms of the mean-path figure (dark and
+// saturated enough on the grey heat map; no grey). Beyond them the colours
+// repeat with another dash pattern.
+constexpr const char* kAlgorithmColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                                             "#8c564b", "#e377c2", "#17becf", "#000000", "#bcbd22"};
+constexpr int kAlgorithmColourCount = static_cast<int>(std::size(kAlgorithmColours));
+
+// The mean paths p̄_i(k) of every algorithm and mission over the terrain heat
+// map, coloured by algorithm; starts (squares, labelled with the mission) and
+// target circles (r = 10).
+void check_mean_paths(const ScenarioContext& c, const MeanPathData& data, const std::string& source) {
+    for (const MeanPath& m : data.paths)
+        if (!find_mission(c.missions, m.mission))
+            throw FigureInputError(fmt::format("{}:{}: field 'mission': {} ({}) is not a mission of {} (1..4)", source, m.line, m.mission,
+                                               m.algorithm, data.scenario));
+}
+
+FigureFiles mean_paths_view(const ScenarioContext& c, const MeanPathData& data) {
+    FigureFiles f;
+    f.name = "mean_paths";
+    f.svg = true;  // 8 x 4 curves: the SVG stays small
+    const std::vector<std::string> algs = data.algorithms();
+    const std::string title = fmt::format("{}: mean path of each mission, by algorithm", c.params.name);
+    DatFile dat(fmt::format("# mhbench: UAV top view, {}; positions in m\n", title));
+    std::vector<int> blocks;
+    for (const auto& a : algs) {
+        std::vector<std::string> curves;
+        std::vector<int> ms;
+        for (const MeanPath& m : data.paths)
+            if (m.algorithm == a) {
+                std::string s;
+                for (const Vec3& p : m.points) s += fmt::format("{} {} {}\n", num(p.x, 1), num(p.y, 1), m.mission);
+                curves.push_back(s);
+                ms.push_back(m.mission);
+            }
+        blocks.push_back(dat.add(fmt::format("{}: mean paths of missions {}; columns: x, y, mission", a, fmt::join(ms, ", ")), curves));
+    }
+    int i_cyl = -1;
+    if (!c.cylinders.empty()) {
+        std::string s;
+        for (std::size_t k = 0; k < c.cylinders.size(); ++k)
+            s += fmt::format("{} {} {} {}\n", num(c.cylinders[k].cx, 2), num(c.cylinders[k].cy, 2), num(c.cylinders[k].r, 2), k + 1);
+        i_cyl = dat.add("static cylinders (Table 4); columns: cx, cy, r, id", {s});
+    }
+    // The mission labels: beside the start, perpendicular to the mission line on
+    // the side of the region's centre (inside the plot), 4 % of the region's width away.
+    const Box& r = c.params.region;
+    const double cx = (r.lo.x + r.hi.x) / 2, cy = (r.lo.y + r.hi.y) / 2, gap = 0.04 * (r.hi.x - r.lo.x);
+    std::string ends;
+    std::set<int> used;
+    for (const MeanPath& m : data.paths) used.insert(m.mission);
+    for (const Mission& m : c.missions) {
+        if (!used.count(m.index)) continue;
+        const double dx = m.end.x - m.start.x, dy = m.end.y - m.start.y, len = std::hypot(dx, dy);
+        double nx = -dy / len, ny = dx / len;
+        if (nx * (cx - m.start.x) + ny * (cy - m.start.y) < 0) nx = -nx, ny = -ny;
+        ends += fmt::format("{} {} {} {} {} {} {}\n", num(m.start.x, 2), num(m.start.y, 2), num(m.end.x, 2), num(m.end.y, 2), m.index,
+                            num(m.start.x + gap * nx, 2), num(m.start.y + gap * ny, 2));
+    }
+    const int i_ends = dat.add("mission start and end points (Table 6) and the mission label's position; "
+                               "columns: start x, start y, end x, end y, mission, label x, label y",
+                               {ends});
+    f.data = dat.text();
+
+    const std::string d = gp_quote(f.name + ".dat");
+    std::string plot = fmt::format("plot 'terrain.dat' matrix using {} with image notitle", terrain_using(c.terrain_step));
+    if (i_cyl >= 0)
+        plot += fmt::format(", \\\n     {} index {} using 1:2:3 with circles lc rgb '#1f3a93' fs transparent solid 0.25 border lc rgb '#1f3a93' "
+                            "title 'obstacles'",
+                            d, i_cyl);
+    for (std::size_t a = 0; a < algs.size(); ++a)
+        plot += fmt::format(", \\\n     {} index {} using 1:2 with lines lt {} title {} noenhanced", d, blocks[a], 101 + a, gp_quote(algs[a]));
+    plot += fmt::format(", \\\n     {0} index {1} using 1:2 with points pt 5 ps 1.4 lc rgb '#000000' notitle"
+                        ", \\\n     {0} index {1} using 3:4:(10) with circles lc rgb '#000000' lw 1.5 notitle"
+                        ", \\\n     {0} index {1} using 6:7:(sprintf('%d', $5)) with labels font ',13' tc rgb '#000000' notitle\n",
+                        d, i_ends);
+    // Line widths decrease along the algorithms (the first drawn widest), so
+    // coinciding mean paths show as nested bands instead of hiding each other.
+    std::string lts;
+    const int n = static_cast<int>(algs.size());
+    for (int k = 0; k < n; ++k)
+        lts += fmt::format("set linetype {} lc rgb '{}' lw {:g} dt {}\n", 101 + k, kAlgorithmColours[k % kAlgorithmColourCount],
+                           1.0 + 2.4 * (n - 1 - k) / std::max(n - 1, 1), k / kAlgorithmColourCount + 1);
+    f.script = script_head(f.name, title, true) + lts +
+               fmt::format("set title {}.\"\\n\".'(squares: starts, labelled with the mission; circles: targets, r = 10)' noenhanced\n",
+                           gp_quote(title)) +
+               fmt::format("set size ratio -1\nset xrange [{}:{}]\nset yrange [{}:{}]\n", r.lo.x, r.hi.x, r.lo.y, r.hi.y) +
+               "set xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+               "set palette defined (0 '#f4f4f4', 1 '#c8c8c8', 2 '#8c8c8c')\n"
+               "set cblabel 'terrain height (m)'\n"
+               "set key outside center bottom horizontal maxrows 2 samplen 3 width 1\n"
+               "set tics out\n" +
+               analysis::script_outputs(plot, 900, 900, true);
+    return f;
 }
 
 // Fig. 31: pursuers and evader, markers every 10 steps.
@@ -654,6 +758,49 @@ TrajectoryData parse_trajectories(std::string_view content, const std::string& n
 
 TrajectoryData read_trajectories(const fs::path& file) { return parse_trajectories(read_text(file), file.string()); }
 
+std::vector<std::string> MeanPathData::algorithms() const {
+    std::vector<std::string> out;
+    for (const auto& m : paths)
+        if (std::find(out.begin(), out.end(), m.algorithm) == out.end()) out.push_back(m.algorithm);
+    return out;
+}
+
+MeanPathData parse_mean_paths(std::string_view content, const std::string& name) {
+    CsvReader in(content, name);
+    const std::size_t c_sc = in.column("scenario"), c_alg = in.column("algorithm"), c_mis = in.column("mission"), c_k = in.column("k"),
+                      c_x = in.column("x"), c_y = in.column("y"), c_z = in.column("z");
+    MeanPathData d;
+    while (in.next()) {
+        const std::string sc(in.text(c_sc));
+        if (d.paths.empty()) d.scenario = sc;
+        if (sc != d.scenario) throw FigureInputError(fmt::format("{}: '{}', the file began with '{}'", in.where(c_sc), sc, d.scenario));
+        const std::string alg(in.text(c_alg));
+        if (alg.empty()) throw FigureInputError(fmt::format("{}: empty", in.where(c_alg)));
+        const int mission = in.integer(c_mis), k = in.integer(c_k);
+        if (mission < 1) throw FigureInputError(fmt::format("{}: {} is not a mission number (>= 1)", in.where(c_mis), mission));
+        const Vec3 p{in.number(c_x), in.number(c_y), in.number(c_z)};
+        if (k == 0) {
+            for (const MeanPath& m : d.paths)
+                if (m.algorithm == alg && m.mission == mission)
+                    throw FigureInputError(fmt::format("{}: {} mission {} begins again (k = 0), its first row is line {}", in.where(c_k),
+                                                       alg, mission, m.line));
+            d.paths.push_back({alg, mission, in.line(), {}});
+        } else {
+            if (d.paths.empty() || d.paths.back().algorithm != alg || d.paths.back().mission != mission)
+                throw FigureInputError(fmt::format("{}: k = {} of {} mission {} does not follow its k = {} row", in.where(c_k), k, alg,
+                                                   mission, k - 1));
+            if (static_cast<std::size_t>(k) != d.paths.back().points.size())
+                throw FigureInputError(fmt::format("{}: k = {} of {} mission {}, expected k = {}", in.where(c_k), k, alg, mission,
+                                                   d.paths.back().points.size()));
+        }
+        d.paths.back().points.push_back(p);
+    }
+    if (d.paths.empty()) throw FigureInputError(fmt::format("{}: no data rows", name));
+    return d;
+}
+
+MeanPathData read_mean_paths(const fs::path& file) { return parse_mean_paths(read_text(file), file.string()); }
+
 std::vector<MinDistanceRow> parse_min_distance(std::string_view content, const std::string& name) {
     CsvReader in(content, name);
     const std::size_t c_alg = in.column("algorithm"), c_t = in.column("t"), c_d = in.column("min_distance");
@@ -678,25 +825,39 @@ std::string mission_colour(int mission) {
 }
 
 analysis::FigureResult write_uav_figures(const fs::path& results_dir, const fs::path& figure_dir, const UavFigureOptions& options) {
-    const fs::path traj = results_dir / "trajectories.csv";
-    const TrajectoryData data = read_trajectories(traj);
+    const fs::path traj = results_dir / "trajectories.csv", mean_file = results_dir / "mean_paths.csv";
+    std::error_code ec;
+    std::optional<MeanPathData> mean;
+    if (fs::exists(mean_file, ec)) mean = read_mean_paths(mean_file);
+    // Without trajectories.csv the mean paths alone (else the error names trajectories.csv).
+    std::optional<TrajectoryData> data;
+    if (!mean || fs::exists(traj, ec)) data = read_trajectories(traj);
+    const std::string scenario = data ? data->scenario : mean->scenario;
+    if (data && mean && mean->scenario != scenario)
+        throw FigureInputError(fmt::format("{}:2: field 'scenario': '{}', {} has '{}'", mean_file.string(), mean->scenario, traj.string(),
+                                           scenario));
     std::vector<FigureFiles> figures;
-    if (data.scenario == "scenario1" || data.scenario == "scenario2") {
-        std::string terrain;
-        scenario_figures(results_dir, data, data.scenario == "scenario1" ? ScenarioId::Field : ScenarioId::Urban, options, figures, terrain,
-                         traj.string());
-        analysis::write_file_atomic(figure_dir / "terrain.dat", terrain);
-    } else if (data.scenario == "pursuit") {
-        const auto algs = data.algorithms();
+    if (scenario == "scenario1" || scenario == "scenario2") {
+        const ScenarioId id = scenario == "scenario1" ? ScenarioId::Field : ScenarioId::Urban;
+        const ScenarioContext c = scenario_context(id, options);
+        if (data) check_trajectories(c, *data, traj.string());
+        if (mean) check_mean_paths(c, *mean, mean_file.string());
+        const Terrain terrain = load_terrain(results_dir, id);
+        if (data) scenario_figures(results_dir, *data, c, terrain, figures, traj.string());
+        if (mean) figures.push_back(mean_paths_view(c, *mean));
+        analysis::write_file_atomic(figure_dir / "terrain.dat", terrain_dat(terrain.physical, c.terrain_step));
+    } else if (scenario == "pursuit" && data) {
+        const auto algs = data->algorithms();
         if (algs.empty()) throw FigureInputError(fmt::format("{}: no planned UAV rows", traj.string()));
-        for (const auto& a : algs) figures.push_back(pursuit_top(data, a));
+        for (const auto& a : algs) figures.push_back(pursuit_top(*data, a));
         const fs::path md = results_dir / "pursuit_min_distance.csv";
         figures.push_back(pursuit_min_distance(parse_min_distance(read_text(md), md.string()), algs));
     } else {
-        throw FigureInputError(fmt::format("{}:2: field 'scenario': '{}' is not scenario1, scenario2 or pursuit", traj.string(), data.scenario));
+        throw FigureInputError(fmt::format("{}:2: field 'scenario': '{}' is not scenario1, scenario2{}", (data ? traj : mean_file).string(),
+                                           scenario, data ? " or pursuit" : " (mean paths are drawn for scenario directories)"));
     }
     auto result = analysis::render_figures(figures, figure_dir, options.plot);
-    if (data.scenario != "pursuit") result.data.insert(result.data.begin(), figure_dir / "terrain.dat");
+    if (scenario != "pursuit") result.data.insert(result.data.begin(), figure_dir / "terrain.dat");
     return result;
 }
 

@@ -41,6 +41,26 @@ struct TrajectoryData {
 TrajectoryData parse_trajectories(std::string_view content, const std::string& name);
 TrajectoryData read_trajectories(const std::filesystem::path& file);
 
+// The mean paths p̄_i(k) of mean_paths.csv (spec 6.4): one per algorithm and
+// mission, k = 0, 1, ... (every algorithm, also those without trajectories).
+struct MeanPath {
+    std::string algorithm;
+    int mission = 0;
+    int line = 0;  // the line of its k = 0 row, for errors
+    std::vector<Vec3> points;
+};
+struct MeanPathData {
+    std::string scenario;  // the same on every row
+    std::vector<MeanPath> paths;
+    // The algorithms in order of first appearance.
+    std::vector<std::string> algorithms() const;
+};
+// Columns by header name (scenario, algorithm, mission, k, x, y, z); the rows
+// of one (algorithm, mission) are consecutive with k = 0, 1, 2, ..., each pair
+// once; missions >= 1.
+MeanPathData parse_mean_paths(std::string_view content, const std::string& name);
+MeanPathData read_mean_paths(const std::filesystem::path& file);
+
 struct MinDistanceRow {
     std::string algorithm;
     int t = 0;
@@ -65,11 +85,17 @@ struct UavFigureOptions {
 //   the 3-D view), top_ALG (all paths of an algorithm, Figs. 24/26),
 //   top_first4 (the first UAV of each mission, Figs. 23/29), view3d (Figs.
 //   22/28), altitude_cutaway (every algorithm, Figs. 25/30), terrain_profile_ALG
-//   (z, h and h + H_safe along the first UAV of each mission, Fig. 27);
+//   (z, h and h + H_safe along the first UAV of each mission, Fig. 27),
+//   mean_paths (when DIR/mean_paths.csv exists: the mean path of every
+//   algorithm and mission, coloured by algorithm, PNG and SVG);
 //   pursuit: pursuit_top_ALG (Fig. 31) and pursuit_min_distance.
+// Without DIR/trajectories.csv but with DIR/mean_paths.csv (a run with
+// trajectories "none"), the scenario comes from mean_paths.csv and only
+// terrain.dat and mean_paths are drawn; without either file the error names
+// trajectories.csv.
 // Terrain: DIR/terrain_planning.dgm and terrain_physical.dgm when dumped, else
 // build_world; either must match the checksums of DIR/manifest.json if present.
-// SVG besides PNG only for top_first4 and the pursuit figures: the others hold
+// SVG besides PNG only for top_first4, mean_paths and the pursuit figures: the others hold
 // a pm3d surface, 120..960 curves or metre-sampled terrain, whose SVGs are
 // 0.2-2.5 MB each (the top views' heat map is embedded in the SVG as a PNG).
 analysis::FigureResult write_uav_figures(const std::filesystem::path& results_dir, const std::filesystem::path& figure_dir,

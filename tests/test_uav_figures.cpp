@@ -1,7 +1,8 @@
 // UAV figures (experiments/uav_figures.hpp): on tiny synthetic output
 // directories, the expected files, the values in the .dat files (s_k, mission
-// colours, the terrain under a path, pursuit markers), errors naming file,
-// line and field, and gnuplot rendering when it is installed.
+// colours, the terrain under a path, pursuit markers, the mean paths of
+// mean_paths.csv), errors naming file, line and field, and gnuplot rendering
+// when it is installed.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -60,6 +61,53 @@ fs::path pursuit_dir(const std::string& name) {
     mh::test::write_text(dir / "pursuit_min_distance.csv",
                          "scenario,algorithm,t,min_distance\npursuit,X,0,223.606798\npursuit,X,1,200.5\npursuit,X,4,\n");
     return dir;
+}
+
+// mean_paths.csv of Scenario 1: algorithms A (missions 1, 2) and B (missions
+// 1, 2), a few points each; the columns in another order than the run writes
+// them, with an extra one.
+const char* kMeanPaths =
+    "algorithm,scenario,k,mission,extra,x,y,z\n"
+    "A,scenario1,0,1,q,102.6,51.3,100\n"
+    "A,scenario1,1,1,q,150.04,140.96,101.5\n"
+    "A,scenario1,2,1,q,307.8,461.7,100\n"
+    "A,scenario1,0,2,q,205.2,51.3,100\n"
+    "A,scenario1,1,2,q,410.4,461.7,100\n"
+    "B,scenario1,0,1,q,102.6,51.3,100\n"
+    "B,scenario1,1,1,q,99.96,60.04,100\n"
+    "B,scenario1,0,2,q,205.2,51.3,100\n"
+    "B,scenario1,1,2,q,300,250,110\n"
+    "B,scenario1,2,2,q,410.4,461.7,100\n";
+
+// A scenario directory without trajectories.csv (a run with trajectories
+// "none"): mean_paths.csv and the 513 x 513 zero planning DGM.
+fs::path mean_only_dir(const std::string& name) {
+    const fs::path dir = mh::test::fresh_test_dir(name);
+    mh::test::write_text(dir / "mean_paths.csv", kMeanPaths);
+    write_dgm(Dgm(513, 513, 0.0), dir / "terrain_planning.dgm");
+    return dir;
+}
+
+// The index blocks of a .dat file (separated by two blank lines).
+std::vector<std::string> dat_blocks(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t pos = 0;
+    while (true) {
+        const std::size_t sep = text.find("\n\n\n", pos);
+        out.push_back(text.substr(pos, sep == std::string::npos ? std::string::npos : sep + 1 - pos));
+        if (sep == std::string::npos) break;
+        pos = sep + 3;
+    }
+    return out;
+}
+
+std::string mean_error(const std::string& content) {
+    try {
+        parse_mean_paths(content, "m.csv");
+    } catch (const FigureInputError& e) {
+        return e.what();
+    }
+    return "(no error)";
 }
 
 UavFigureOptions no_gnuplot() {
@@ -204,6 +252,133 @@ TEST(UavFigures, ErrorsNameFileLineAndField) {
         << error_of(s);
 }
 
+TEST(UavFigures, MeanPathsParse) {
+    const MeanPathData d = parse_mean_paths(kMeanPaths, "m.csv");
+    EXPECT_EQ(d.scenario, "scenario1");
+    EXPECT_EQ(d.algorithms(), (std::vector<std::string>{"A", "B"}));
+    ASSERT_EQ(d.paths.size(), 4u);
+    EXPECT_EQ(d.paths[0].algorithm, "A");
+    EXPECT_EQ(d.paths[0].mission, 1);
+    EXPECT_EQ(d.paths[0].line, 2);
+    ASSERT_EQ(d.paths[0].points.size(), 3u);
+    EXPECT_DOUBLE_EQ(d.paths[0].points[1].x, 150.04);
+    EXPECT_DOUBLE_EQ(d.paths[0].points[1].y, 140.96);
+    EXPECT_DOUBLE_EQ(d.paths[0].points[1].z, 101.5);
+    EXPECT_EQ(d.paths[1].mission, 2);
+    EXPECT_EQ(d.paths[1].points.size(), 2u);
+    EXPECT_EQ(d.paths[3].algorithm, "B");
+    EXPECT_EQ(d.paths[3].mission, 2);
+    EXPECT_EQ(d.paths[3].line, 9);
+    ASSERT_EQ(d.paths[3].points.size(), 3u);
+    EXPECT_DOUBLE_EQ(d.paths[3].points[1].z, 110.0);
+    // the run's own layout, with CRLF line ends
+    const MeanPathData r = parse_mean_paths("scenario,algorithm,mission,k,x,y,z\r\nscenario2,X,3,0,750,100,40\r\n", "m.csv");
+    ASSERT_EQ(r.paths.size(), 1u);
+    EXPECT_EQ(r.scenario, "scenario2");
+    EXPECT_EQ(r.paths[0].mission, 3);
+    EXPECT_DOUBLE_EQ(r.paths[0].points[0].x, 750.0);
+
+    const std::string h = "scenario,algorithm,mission,k,x,y,z\n", a0 = "scenario1,A,1,0,1,2,3\n";
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,A,1,1,abc,2,3\n"), "m.csv:3: field 'x': not a finite number: 'abc'");
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,A,1,1,1,2\n"), "m.csv:3: 6 fields, the header has 7");
+    EXPECT_EQ(mean_error("scenario,algorithm,mission,x,y,z\n" + a0), "m.csv:1: the header has no column 'k'");
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,A,1,2,1,2,3\n"), "m.csv:3: field 'k': k = 2 of A mission 1, expected k = 1");
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,B,1,1,1,2,3\n"), "m.csv:3: field 'k': k = 1 of B mission 1 does not follow its k = 0 row");
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,A,2,0,1,2,3\n" + a0),
+              "m.csv:4: field 'k': A mission 1 begins again (k = 0), its first row is line 2");
+    EXPECT_EQ(mean_error(h + a0 + "scenario1,A,0,0,1,2,3\n"), "m.csv:3: field 'mission': 0 is not a mission number (>= 1)");
+    EXPECT_EQ(mean_error(h + "scenario1,A,one,0,1,2,3\n"), "m.csv:2: field 'mission': not an integer: 'one'");
+    EXPECT_EQ(mean_error(h + a0 + "scenario2,B,1,0,1,2,3\n"), "m.csv:3: field 'scenario': 'scenario2', the file began with 'scenario1'");
+    EXPECT_EQ(mean_error(h + "scenario1,,1,0,1,2,3\n"), "m.csv:2: field 'algorithm': empty");
+    EXPECT_EQ(mean_error(h + a0 + "\n" + a0), "m.csv:3: blank line inside the table");
+    EXPECT_EQ(mean_error(h), "m.csv: no data rows");
+    EXPECT_EQ(mean_error(""), "m.csv: empty file (no header line)");
+}
+
+TEST(UavFigures, MeanPathsFigureWithoutTrajectories) {
+    const fs::path dir = mean_only_dir("mean_only");
+    const fs::path out = dir / "figures";
+    const auto r = write_uav_figures(dir, out, no_gnuplot());
+    // only the mean paths can be drawn (and the heat map they share)
+    ASSERT_EQ(r.scripts.size(), 1u);
+    EXPECT_EQ(r.scripts[0].filename(), "mean_paths.gp");
+    EXPECT_EQ(r.data, (std::vector<fs::path>{out / "terrain.dat", out / "mean_paths.dat"}));
+    EXPECT_TRUE(fs::exists(out / "terrain.dat"));
+
+    const std::vector<std::string> b = dat_blocks(mh::test::read_text(out / "mean_paths.dat"));
+    ASSERT_EQ(b.size(), 4u);  // A, B, the cylinders, the missions
+    EXPECT_EQ(b[0].substr(b[0].find("# index 0")),
+              "# index 0: A: mean paths of missions 1, 2; columns: x, y, mission\n"
+              "102.6 51.3 1\n150.0 141.0 1\n307.8 461.7 1\n\n"
+              "205.2 51.3 2\n410.4 461.7 2\n");
+    EXPECT_EQ(b[1],
+              "# index 1: B: mean paths of missions 1, 2; columns: x, y, mission\n"
+              "102.6 51.3 1\n100.0 60.0 1\n\n"
+              "205.2 51.3 2\n300.0 250.0 2\n410.4 461.7 2\n");
+    EXPECT_EQ(b[2].rfind("# index 2: static cylinders (Table 4); columns: cx, cy, r, id\n102.60 410.40 15.39 1\n", 0), 0u) << b[2];
+    // the missions of the file only; the labels 20.48 m (4 % of 512) from the start, perpendicular to
+    // the mission line, towards the centre (257, 257): mission 1 to the lower right, mission 2 to the upper left
+    EXPECT_EQ(b[3],
+              "# index 3: mission start and end points (Table 6) and the mission label's position; columns: start x, start y, "
+              "end x, end y, mission, label x, label y\n"
+              "102.60 51.30 307.80 461.70 1 120.92 42.14\n"
+              "205.20 51.30 410.40 461.70 2 186.88 60.46\n");
+
+    const std::string gp = mh::test::read_text(out / "mean_paths.gp");
+    EXPECT_NE(gp.find("'terrain.dat' matrix using (($1 + 0.5) * 4):(($2 + 0.5) * 4):3 with image"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("'mean_paths.dat' index 0 using 1:2 with lines lt 101 title 'A' noenhanced"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("'mean_paths.dat' index 1 using 1:2 with lines lt 102 title 'B' noenhanced"), std::string::npos) << gp;
+    // distinct colours, the first algorithm drawn wider (nested bands where the paths coincide)
+    EXPECT_NE(gp.find("set linetype 101 lc rgb '#1f77b4' lw 3.4 dt 1\n"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("set linetype 102 lc rgb '#d62728' lw 1 dt 1\n"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("'mean_paths.dat' index 3 using 1:2 with points pt 5"), std::string::npos);
+    EXPECT_NE(gp.find("'mean_paths.dat' index 3 using 3:4:(10) with circles"), std::string::npos);
+    EXPECT_NE(gp.find("'mean_paths.dat' index 3 using 6:7:(sprintf('%d', $5)) with labels"), std::string::npos);
+    EXPECT_NE(gp.find("'mean_paths.dat' index 2 using 1:2:3 with circles"), std::string::npos);
+    EXPECT_NE(gp.find("set size ratio -1\nset xrange [1:513]\nset yrange [1:513]\n"), std::string::npos);
+    EXPECT_NE(gp.find("set output outbase.'.svg'"), std::string::npos);
+}
+
+TEST(UavFigures, MeanPathsBesideTrajectories) {
+    const fs::path dir = scenario_dir("mean_beside");
+    const auto plain = write_uav_figures(dir, dir / "plain", no_gnuplot());
+    mh::test::write_text(dir / "mean_paths.csv", kMeanPaths);
+    const auto r = write_uav_figures(dir, dir / "figures", no_gnuplot());
+    EXPECT_EQ(plain.scripts.size(), 7u);
+    ASSERT_EQ(r.scripts.size(), 8u);
+    EXPECT_EQ(r.scripts.back().filename(), "mean_paths.gp");
+    // the other figures do not change
+    for (const auto& f : plain.scripts) {
+        const std::string n = f.stem().string();
+        EXPECT_EQ(mh::test::read_text(dir / "figures" / (n + ".dat")), mh::test::read_text(f.parent_path() / (n + ".dat"))) << n;
+        EXPECT_EQ(mh::test::read_text(dir / "figures" / (n + ".gp")), mh::test::read_text(f)) << n;
+    }
+    EXPECT_EQ(mh::test::read_text(dir / "figures" / "terrain.dat"), mh::test::read_text(dir / "plain" / "terrain.dat"));
+    EXPECT_NE(mh::test::read_text(dir / "figures" / "mean_paths.dat").find("# index 1: B: mean paths of missions 1, 2"), std::string::npos);
+}
+
+TEST(UavFigures, MeanPathsErrors) {
+    // neither file: the error names trajectories.csv (as without mean paths)
+    const fs::path e = mh::test::fresh_test_dir("mean_none");
+    EXPECT_NE(error_of(e).find((e / "trajectories.csv").string() + ": cannot open the file"), std::string::npos) << error_of(e);
+    // a mission the scenario does not have
+    const fs::path m = mean_only_dir("mean_mission");
+    const std::string mf = (m / "mean_paths.csv").string();
+    mh::test::write_text(m / "mean_paths.csv", "scenario,algorithm,mission,k,x,y,z\nscenario1,A,1,0,1,2,3\nscenario1,A,5,0,1,2,3\n");
+    EXPECT_EQ(error_of(m), mf + ":3: field 'mission': 5 (A) is not a mission of scenario1 (1..4)");
+    // a bad row, found before anything is drawn
+    mh::test::write_text(m / "mean_paths.csv", "scenario,algorithm,mission,k,x,y,z\nscenario1,A,1,0,1,2,inf\n");
+    EXPECT_EQ(error_of(m), mf + ":2: field 'z': not a finite number: 'inf'");
+    // not a scenario
+    mh::test::write_text(m / "mean_paths.csv", "scenario,algorithm,mission,k,x,y,z\npursuit,A,1,0,1,2,3\n");
+    EXPECT_NE(error_of(m).find(mf + ":2: field 'scenario': 'pursuit' is not scenario1, scenario2"), std::string::npos) << error_of(m);
+    // another scenario than trajectories.csv
+    const fs::path t = scenario_dir("mean_other_scenario");
+    mh::test::write_text(t / "mean_paths.csv", "scenario,algorithm,mission,k,x,y,z\nscenario2,A,1,0,1,2,3\n");
+    EXPECT_EQ(error_of(t), (t / "mean_paths.csv").string() + ":2: field 'scenario': 'scenario2', " + (t / "trajectories.csv").string() +
+                               " has 'scenario1'");
+}
+
 TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
     const auto gnuplot = analysis::find_program("gnuplot");
     if (!gnuplot) GTEST_SKIP() << "gnuplot is not installed";
@@ -225,6 +400,16 @@ TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
     const auto rp = write_uav_figures(p, p / "figures");
     EXPECT_EQ(rp.message, "");
     EXPECT_EQ(rp.images.size(), 4u);
+
+    const fs::path m = mean_only_dir("gnuplot_mean");
+    const auto rm = write_uav_figures(m, m / "figures");
+    EXPECT_EQ(rm.message, "");
+    EXPECT_EQ(rm.images.size(), 2u);  // PNG and SVG
+    EXPECT_EQ(mh::test::read_text(m / "figures" / "mean_paths.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    const std::string svg = mh::test::read_text(m / "figures" / "mean_paths.svg");
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find(">A<"), std::string::npos);  // the key names the algorithms
+    EXPECT_NE(svg.find(">B<"), std::string::npos);
 }
 
 }  // namespace
