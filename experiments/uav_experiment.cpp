@@ -212,18 +212,6 @@ UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRun
     const UavRunSummary s = run_uav_study(study, options);
     std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(), s.flights_total,
                 s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
-    std::fflush(stdout);
-    if (options.figures) {
-        const std::filesystem::path dir = options.out / "figures";
-        try {
-            const auto f = write_uav_figures(options.out, dir);
-            if (!f.message.empty()) std::fprintf(stderr, "mhbench: figures: %s\n", f.message.c_str());
-            std::printf("figures: %zu images under %s\n", f.images.size(), dir.string().c_str());
-        } catch (const FigureInputError& e) {
-            // e.g. "trajectories": "none": the run's outputs are complete; there is nothing to draw.
-            std::fprintf(stderr, "mhbench: no figures: %s\n", e.what());
-        }
-    }
     return s;
 }
 
@@ -482,6 +470,32 @@ FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& inte
     return std::move(r.planned[0]);
 }
 
+namespace {
+
+// The figures of a finished study into out/figures, drawn from every
+// algorithm's flights whatever the study writes to trajectories.csv: when it
+// keeps only some (the file would be large), the outputs are written once
+// more with every trajectory into a scratch directory, drawn, and removed.
+void draw_figures(const UavStudy& study, const World& w, const std::vector<json>& records, const std::filesystem::path& out) {
+    const bool all = std::find(study.trajectories.begin(), study.trajectories.end(), "*") != study.trajectories.end();
+    const std::filesystem::path scratch = out / ".figure-input";
+    std::filesystem::path from = out;
+    if (!all) {
+        UavStudy every = study;
+        every.trajectories = {"*"};
+        std::filesystem::remove_all(scratch);
+        std::filesystem::create_directories(scratch);
+        write_uav_outputs(every, w, records, scratch);
+        from = scratch;
+    }
+    const auto f = write_uav_figures(from, out / "figures");
+    if (!all) std::filesystem::remove_all(scratch);
+    if (!f.message.empty()) std::fprintf(stderr, "mhbench: figures: %s\n", f.message.c_str());
+    std::fprintf(stderr, "mhbench: %zu figures in %s\n", f.images.size(), (out / "figures").string().c_str());
+}
+
+}  // namespace
+
 UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     namespace fs = std::filesystem;
@@ -614,6 +628,7 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     }
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_uav_outputs(s, w, keep, options.out);
+    if (options.figures) draw_figures(s, w, keep, options.out);
     json timing = {{"flights_total", sum.flights_total},
                    {"flights_run", sum.flights_run},
                    {"flights_skipped", sum.flights_skipped},

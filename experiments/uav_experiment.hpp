@@ -74,8 +74,9 @@ struct UavRunOptions {
     std::string paper_tables;  // overrides the study's
     // Overrides the study's "trajectories": "all", "none" or comma-separated labels (empty: the study's).
     std::string trajectories;
-    // run_uav_study_file only: then draw the figures into out/figures (write_uav_figures).
-    bool figures = true;
+    // Then draw the figures of experiments/uav_figures.hpp into out/figures, from
+    // every algorithm's flights (the command line's default; tests leave it off).
+    bool figures = false;
 };
 
 struct UavRunSummary {
@@ -93,8 +94,7 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 // else, unreadable or invalid files included, so the caller's own loader
 // reports those).
 bool is_uav_study_file(const std::filesystem::path& file);
-// load_uav_study(file), run_uav_study, a one-line summary on stdout, and (if
-// options.figures) the figures of experiments/uav_figures.hpp in out/figures.
+// load_uav_study(file), run_uav_study, and a one-line summary on stdout.
 UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRunOptions& options);
 
 // --- metrics (section 6.4, 6.6), exposed for tests ---

@@ -189,6 +189,22 @@ TEST(UavExperiment, ThreadCountsGiveIdenticalOutputs) {
     for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
+// `mhbench run` / `mhbench uav run` draw the figures after the outputs, from
+// every algorithm's flights even when trajectories.csv keeps only some.
+TEST(UavExperiment, FiguresAreDrawnFromEveryAlgorithmsFlights) {
+    UavStudy s = small_study(1);
+    s.trajectories = {"SiMIDCS"};
+    const fs::path d = temp_dir("figures");
+    run_uav_study(s, {.out = d, .threads = 2, .progress = false, .figures = true});
+    const std::string traj = slurp(d / "trajectories.csv");
+    EXPECT_EQ(traj.find(",RandomSearch,"), std::string::npos);  // the study keeps SiMIDCS only ...
+    for (const char* f : {"top_SiMIDCS.gp", "top_RandomSearch.gp", "altitude_cutaway.dat", "mean_paths.gp", "top_first4.gp"})
+        EXPECT_TRUE(fs::exists(d / "figures" / f)) << f;  // ... the figures show both
+    EXPECT_NE(slurp(d / "figures" / "altitude_cutaway.gp").find("RandomSearch"), std::string::npos);
+    EXPECT_FALSE(fs::exists(d / ".figure-input"));
+    fs::remove_all(d);
+}
+
 TEST(UavExperiment, FlightRecordRoundTrip) {
     const World w = build_world(ScenarioId::Field);
     PscmOptions o;

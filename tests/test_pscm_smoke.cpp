@@ -2,6 +2,7 @@
 // one test UAV per mission, both scenarios, against the lower bounds of 6.6.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -163,6 +164,32 @@ TEST(UavStall, CornerOfScenario2Mission3IsAFixedPointOfTheCost) {
     // Every plan with 5 cm of progress toward the target costs more than
     // 1000 Punish above the hop.
     EXPECT_GT(best_progress - best, 1000 * w.params.cost.punish) << best_progress << " vs " << best;
+
+    // The same state evaluated by the independent Python implementation of
+    // the spec in tools/crosscheck (uavlib.py): C1, C2, C6 and the total
+    // (C3 = C4 = C5 = 0 in each).
+    struct Ref {
+        std::array<double, 3> x;
+        double c1, c2, c6, total;
+    };
+    const Ref refs[] = {
+        {{2, 0, -kPi}, 1119.0007708857788, 0, 0, 1119.0007708857788},                      // hop up
+        {{2, kPi, 0}, 1119.0126955781536, 0, 0, 1119.0126955781536},                       // hop down
+        {{10, 0.017453292519943295, -kPi}, 1126.8378782335678, 11536167.190608576, 113474.77789663841,
+         11650768.806383448},                                                              // steep climb into the corner
+        {{10, kPi / 2, 2.145}, 1105.2648604617771, 225491413.66861123, 25992108.180928573,
+         251484627.11440027},                                                              // level toward the target
+        {{5, kPi / 2, 0}, 1128.1167131494392, 0, 0, 1128.1167131494392},                   // level, away (+x)
+    };
+    for (const Ref& r : refs) {
+        const CostTerms u = f.terms(r.x);
+        const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+        EXPECT_TRUE(near(u.c1, r.c1)) << u.c1 << " vs " << r.c1;
+        EXPECT_TRUE(near(u.c2, r.c2)) << u.c2 << " vs " << r.c2;
+        EXPECT_EQ(u.c3 + u.c4 + u.c5, 0.0);
+        EXPECT_TRUE(near(u.c6, r.c6)) << u.c6 << " vs " << r.c6;
+        EXPECT_TRUE(near(u.total, r.total)) << u.total << " vs " << r.total;
+    }
 }
 
 }  // namespace

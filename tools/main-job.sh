@@ -11,6 +11,6 @@ ref="${MHBENCH_SHARED:-$root/../shared}/cec2022/reference_values.json"
 if [ -f "$ref" ]; then
   "$mhbench" check cec2022 --reference "$ref"
 fi
+# the runs, then (the same command) the report, tables, statistics and figures
 "$mhbench" run experiments/quickstart.json --out out/quickstart --threads "$(nproc)"
-"$mhbench" report out/quickstart
 echo "main job: report, tables and figures in out/quickstart/"
