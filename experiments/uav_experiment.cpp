@@ -210,8 +210,13 @@ bool is_uav_study_file(const std::filesystem::path& file) {
 UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRunOptions& options) {
     const UavStudy study = load_uav_study(file);
     const UavRunSummary s = run_uav_study(study, options);
-    std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(), s.flights_total,
-                s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
+    if (s.flights_missing > 0)
+        std::printf("%s: %d flights (%d run, %d from the log, %d still missing) in %.1f s; no outputs yet\n",
+                    study.name.c_str(), s.flights_total, s.flights_run, s.flights_skipped, s.flights_missing,
+                    s.wall_seconds);
+    else
+        std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(),
+                    s.flights_total, s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
     return s;
 }
 
@@ -541,13 +546,19 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
             for (int id : test_uav_ids(study)) tasks.push_back({a, id, fmt::format("{}/{}", study.algorithms[a].label, id)});
         }
     }
+    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+        throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
+    if (options.shards > 1 && pursuit)
+        throw std::invalid_argument("a pursuit study is one simulation per algorithm: it has no shards");
     std::vector<Task> pending;
-    for (const auto& t : tasks)
-        if (!done.count(t.key)) pending.push_back(t);
+    for (std::size_t k = 0; k < tasks.size(); ++k)
+        if (static_cast<int>(k % static_cast<std::size_t>(options.shards)) == options.shard && !done.count(tasks[k].key))
+            pending.push_back(tasks[k]);
 
     UavRunSummary sum;
     sum.flights_total = static_cast<int>(tasks.size());
-    sum.flights_skipped = static_cast<int>(tasks.size() - pending.size());
+    sum.flights_skipped = static_cast<int>(
+        std::count_if(tasks.begin(), tasks.end(), [&](const Task& t) { return done.count(t.key) > 0; }));
     const std::vector<ScriptedAgent> interference = interference_agents(w);
     {
         LogWriter log(log_file);
@@ -609,6 +620,15 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
         const std::string key = r.value("key", "");
         if (wanted.count(key) && seen.insert(key).second) keep.push_back(std::move(r));
     }
+    sum.flights_missing = static_cast<int>(tasks.size() - keep.size());
+    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (sum.flights_missing > 0) {
+        std::fprintf(stderr,
+                     "mhbench: %d of %zu flights of the study are not in %s yet: no outputs written (fly the other "
+                     "shards, then `mhbench merge` their directories)\n",
+                     sum.flights_missing, tasks.size(), log_file.string().c_str());
+        return sum;
+    }
     UavStudy s = study;
     if (!options.paper_tables.empty()) s.paper_tables = options.paper_tables;
     if (!options.trajectories.empty()) {
@@ -626,7 +646,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
             }
         }
     }
-    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_uav_outputs(s, w, keep, options.out);
     if (options.figures) draw_figures(s, w, keep, options.out);
     json timing = {{"flights_total", sum.flights_total},
@@ -638,6 +657,84 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     if (sum.flights_run > 0 || !fs::exists(options.out / "timing.json"))
         write_file_atomic(options.out / "timing.json", timing.dump(2) + "\n");
     return sum;
+}
+
+
+UavStudy read_uav_study_dir(const std::filesystem::path& dir) {
+    const auto file = dir / "uav_study.json";
+    std::ifstream in(file);
+    if (!in) throw std::invalid_argument(fmt::format("{}: no such file (not the output directory of a UAV study)", file.string()));
+    json doc;
+    try {
+        doc = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+    }
+    // The normalised document spells out fields a pursuit study file may not have.
+    json j = doc;
+    if (j.value("kind", "") == "uav-pursuit") j.erase("scenario"), j.erase("uavs_per_mission"), j.erase("missions");
+    UavStudy s = uav_study_from_json(j, file.string());
+    if (s.document != doc)
+        throw std::invalid_argument(fmt::format("{}: not a normalised study document (written by another version?)", file.string()));
+    return s;
+}
+
+UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs, const UavRunOptions& options) {
+    namespace fs = std::filesystem;
+    if (inputs.empty()) throw std::invalid_argument("merge: no input directories");
+    const UavStudy study = read_uav_study_dir(inputs.front());
+    std::map<std::string, json> flights;  // key -> record
+    for (const auto& dir : inputs) {
+        if (fs::exists(options.out) && fs::exists(dir) && fs::equivalent(dir, options.out))
+            throw std::invalid_argument(fmt::format("merge: the output {} is one of the inputs", options.out.string()));
+        if (read_uav_study_dir(dir).document != study.document)
+            throw std::invalid_argument(fmt::format("merge: {} holds a different study than {} (uav_study.json differs)",
+                                                    dir.string(), inputs.front().string()));
+        for (auto& r : read_log(dir / "flights.jsonl")) {
+            const std::string key = r.value("key", "");
+            json result = r;
+            result.erase("wall_seconds");
+            auto [it, fresh] = flights.emplace(key, r);
+            if (!fresh) {
+                json known = it->second;
+                known.erase("wall_seconds");
+                if (known != result)
+                    throw std::invalid_argument(fmt::format("merge: flight {} is recorded twice with different results", key));
+            }
+        }
+    }
+    std::vector<std::string> missing;
+    std::size_t total = 0;
+    for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
+        std::vector<std::string> keys;
+        if (study.kind == "uav-pursuit") keys.push_back(study.algorithms[a].label);
+        else
+            for (int id : test_uav_ids(study)) keys.push_back(fmt::format("{}/{}", study.algorithms[a].label, id));
+        for (const auto& k : keys) {
+            ++total;
+            if (!flights.count(k)) missing.push_back(k);
+        }
+    }
+    if (!missing.empty()) {
+        std::string list;
+        for (std::size_t k = 0; k < missing.size() && k < 10; ++k) list += (k ? ", " : "") + missing[k];
+        throw std::invalid_argument(fmt::format("merge: {} of {} flights are missing: {}{}", missing.size(), total, list,
+                                                missing.size() > 10 ? ", ..." : ""));
+    }
+    if (flights.size() != total)
+        throw std::invalid_argument(fmt::format("merge: the logs hold {} flights that are no task of study {}",
+                                                flights.size() - total, study.name));
+    fs::create_directories(options.out);
+    if (fs::exists(options.out / "uav_study.json") && read_uav_study_dir(options.out).document != study.document)
+        throw std::invalid_argument(fmt::format("merge: {} holds another study", options.out.string()));
+    std::string log;
+    for (const auto& [key, r] : flights) log += r.dump() + "\n";
+    write_file_atomic(options.out / "uav_study.json", study.document.dump(2) + "\n");
+    write_file_atomic(options.out / "flights.jsonl", log);
+    UavRunOptions o = options;
+    o.shard = 0;
+    o.shards = 1;
+    return run_uav_study(study, o);  // every flight is in the log: outputs only
 }
 
 }  // namespace mh::uav

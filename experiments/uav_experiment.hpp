@@ -77,17 +77,34 @@ struct UavRunOptions {
     // Then draw the figures of experiments/uav_figures.hpp into out/figures, from
     // every algorithm's flights (the command line's default; tests leave it off).
     bool figures = false;
+    // Fly only shard `shard` of `shards`: flight k of the canonical order
+    // (algorithm, then test UAV id) belongs to shard k mod shards. The outputs
+    // are written once the log holds every flight (else see merge_uav_studies).
+    int shard = 0;
+    int shards = 1;
 };
 
 struct UavRunSummary {
     int flights_total = 0;
     int flights_run = 0;      // this time
     int flights_skipped = 0;  // found in the run log
+    int flights_missing = 0;  // of the study, not in the log (other shards): then no outputs were written
     double wall_seconds = 0;
 };
 
 // Runs (or resumes) the study into options.out and writes every output.
 UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options);
+
+// The study a directory's uav_study.json holds (its output settings, which
+// the document does not keep, at their defaults). Throws std::invalid_argument.
+UavStudy read_uav_study_dir(const std::filesystem::path& dir);
+
+// `mhbench merge` of UAV shard directories: checks that they hold one study,
+// puts their run logs together in `options.out` (a flight recorded twice must
+// have the same result; it is kept once) and writes the outputs from it, as
+// a resumed run that flies nothing. Throws std::invalid_argument for other
+// studies, conflicting records or missing flights (listed).
+UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs, const UavRunOptions& options);
 
 // For a generic `mhbench run FILE` to dispatch on the study kind: true if
 // FILE is a JSON object whose "kind" starts with "uav-" (false for anything

@@ -14,6 +14,8 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "experiments/uav_experiment.hpp"
 #include "experiments/uav_report.hpp"
 #include "optimizers/rng.hpp"
@@ -187,6 +189,65 @@ TEST(UavExperiment, ThreadCountsGiveIdenticalOutputs) {
     other.run_index = 1;
     EXPECT_THROW(run_uav_study(other, {.out = c, .threads = 1, .progress = false}), std::invalid_argument);
     for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+// Shards of a UAV study (--shard K/N) merged give the unsharded outputs.
+TEST(UavExperiment, ShardsMergeToTheUnshardedOutputs) {
+    const UavStudy s = small_study(1);
+    const fs::path whole = temp_dir("whole"), merged = temp_dir("merged");
+    run_uav_study(s, {.out = whole, .threads = 2, .progress = false});
+    std::vector<fs::path> parts;
+    int flown = 0;
+    for (int k = 0; k < 3; ++k) {
+        parts.push_back(temp_dir(fmt::format("part{}", k)));
+        const auto r = run_uav_study(s, {.out = parts.back(), .threads = 1, .progress = false, .shard = k, .shards = 3});
+        EXPECT_EQ(r.flights_run, k < 2 ? 3 : 2);  // flights 0..7: k, k + 3, k + 6
+        EXPECT_EQ(r.flights_missing, 8 - r.flights_run);
+        EXPECT_FALSE(fs::exists(parts.back() / "mission_metrics.csv"));  // incomplete: no outputs
+        flown += r.flights_run;
+    }
+    EXPECT_EQ(flown, 8);
+    // missing shard: refused, listing what is missing
+    try {
+        merge_uav_studies({parts[0], parts[1]}, {.out = merged, .progress = false});
+        ADD_FAILURE() << "merge of two of three shards accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("2 of 8 flights are missing"), std::string::npos) << e.what();
+    }
+    const auto m = merge_uav_studies({parts[2], parts[0], parts[1], parts[0]}, {.out = merged, .progress = false});
+    EXPECT_EQ(m.flights_run, 0);
+    EXPECT_EQ(m.flights_skipped, 8);
+    expect_same_outputs(whole, merged);
+    // a flight recorded with another result is a conflict
+    {
+        std::string log = slurp(parts[0] / "flights.jsonl");
+        const auto at = log.find("\"length\":");
+        ASSERT_NE(at, std::string::npos);
+        log.insert(at + 9, "1");
+        std::ofstream(parts[1] / "flights.jsonl", std::ios::app) << log;
+    }
+    const fs::path again = temp_dir("again");
+    EXPECT_THROW(merge_uav_studies(parts, {.out = again, .progress = false}), std::invalid_argument);
+    // another study's directory is refused
+    UavStudy other = small_study(2);
+    const fs::path o = temp_dir("other");
+    run_uav_study(other, {.out = o, .threads = 1, .progress = false, .shard = 0, .shards = 8});
+    EXPECT_THROW(merge_uav_studies({parts[2], o}, {.out = again, .progress = false}), std::invalid_argument);
+    EXPECT_THROW(run_uav_study(s, {.out = again, .shard = 3, .shards = 3}), std::invalid_argument);
+    for (const auto& d : parts) fs::remove_all(d);
+    for (const auto& d : {whole, merged, again, o}) fs::remove_all(d);
+}
+
+TEST(UavExperiment, ReadsTheStudyBackFromItsDirectory) {
+    for (const char* f : {"uav_scenario2.json", "uav_pursuit.json"}) {
+        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
+        const fs::path d = temp_dir("read-back");
+        fs::create_directories(d);
+        std::ofstream(d / "uav_study.json") << s.document.dump(2);
+        EXPECT_EQ(read_uav_study_dir(d).document, s.document) << f;
+        fs::remove_all(d);
+    }
+    EXPECT_THROW(read_uav_study_dir(temp_dir("nothing")), std::invalid_argument);
 }
 
 // `mhbench run` / `mhbench uav run` draw the figures after the outputs, from

@@ -139,15 +139,16 @@ void setup(CLI::App& app) {
             throw std::invalid_argument("give either a study file or --algorithms/--problems, not both");
         // UAV studies ("kind": "uav-scenario" / "uav-pursuit"): experiments/uav_experiment.hpp
         if (!r.study_file.empty() && mh::uav::is_uav_study_file(r.study_file)) {
-            if (!r.shard.empty() || !r.only.empty())
-                throw std::invalid_argument("--shard and --only are not available for UAV studies");
+            if (!r.only.empty()) throw std::invalid_argument("--only is not available for UAV studies (use --shard K/N)");
+            const Shard shard = r.shard.empty() ? Shard{} : parse_shard(r.shard);
             if (r.dry_run) {
                 fmt::print("{}: UAV study valid\n", mh::uav::load_uav_study(r.study_file).name);
                 return;
             }
             if (r.out.empty()) throw std::invalid_argument("run: --out DIR is required");
             mh::uav::run_uav_study_file(r.study_file, {.out = r.out, .threads = r.threads, .progress = !r.no_progress,
-                                                       .force = r.force, .figures = !r.no_report});
+                                                       .force = r.force, .figures = !r.no_report,
+                                                       .shard = shard.index, .shards = shard.count});
             return;
         }
         Study study;
@@ -189,9 +190,15 @@ void setup(CLI::App& app) {
     auto* merge = app.add_subcommand("merge", "Combine the run logs of shard directories into one report");
     merge->add_option("dirs", m.inputs, "Shard output directories of one study")->required();
     merge->add_option("--out", m.out, "Output directory")->required();
-    merge->add_flag("--no-report", m.no_report, "Only report.json: no tables, statistics, figures or comparisons");
+    merge->add_flag("--no-report", m.no_report,
+                    "Only report.json: no tables, statistics, figures or comparisons (UAV studies: no figures)");
     merge->callback([] {
         std::vector<std::filesystem::path> in(m.inputs.begin(), m.inputs.end());
+        if (std::filesystem::exists(in.front() / "uav_study.json")) {  // shards of a UAV study
+            const auto s = mh::uav::merge_uav_studies(in, {.out = m.out, .progress = false, .figures = !m.no_report});
+            fmt::print("merged {} flights from {} directories into {}\n", s.flights_total, in.size(), m.out);
+            return;
+        }
         const auto s = merge_studies(in, m.out);
         if (!s.duplicates.empty())
             std::fprintf(stderr, "mhbench: merge: %zu runs were recorded twice with identical results (kept once): %s\n",

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "experiments/runner.hpp"
 #include "experiments/uav_experiment.hpp"
 #include "experiments/uav_figures.hpp"
 #include "tools/command.hpp"
@@ -15,7 +16,7 @@ namespace mh::cli {
 namespace {
 
 struct UavArgs {
-    std::string file, out, paper_tables, trajectories;
+    std::string file, out, paper_tables, trajectories, shard;
     int threads = 0;
     bool force = false, no_progress = false, no_figures = false;
 };
@@ -39,11 +40,14 @@ void setup(CLI::App& app) {
                     "Override the study's trajectories: all, none or comma-separated algorithm labels");
     run->add_flag("--force", a.force, "Run into a directory that holds another study (its log is set aside)");
     run->add_flag("--no-progress", a.no_progress, "No line per finished flight on stderr");
+    run->add_option("--shard", a.shard, "Fly only shard K of N (K/N): flight k goes to shard k mod N; then `mhbench merge`");
     run->add_flag("--no-figures", a.no_figures, "Write the outputs only, not the figures (`mhbench uav figures DIR` draws them)");
     run->callback([] {
+        const Shard shard = a.shard.empty() ? Shard{} : parse_shard(a.shard);
         mh::uav::run_uav_study_file(a.file, {.out = a.out, .threads = a.threads, .progress = !a.no_progress,
                                              .force = a.force, .paper_tables = a.paper_tables,
-                                             .trajectories = a.trajectories, .figures = !a.no_figures});
+                                             .trajectories = a.trajectories, .figures = !a.no_figures,
+                                             .shard = shard.index, .shards = shard.count});
     });
 
     static FigureArgs f;
