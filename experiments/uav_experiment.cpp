@@ -477,6 +477,24 @@ FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& inte
 
 namespace {
 
+// The flights of a study in canonical order (algorithm in study order, then
+// test UAV id), each with its run-log key: "LABEL/ID", or "LABEL" for the one
+// pursuit simulation of an algorithm.
+struct FlightTask {
+    std::size_t alg;
+    int uav;  // 0: the pursuit simulation
+    std::string key;
+};
+std::vector<FlightTask> flight_tasks(const UavStudy& study) {
+    std::vector<FlightTask> tasks;
+    for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
+        if (study.kind == "uav-pursuit") tasks.push_back({a, 0, study.algorithms[a].label});
+        else
+            for (int id : test_uav_ids(study)) tasks.push_back({a, id, fmt::format("{}/{}", study.algorithms[a].label, id)});
+    }
+    return tasks;
+}
+
 // The figures of a finished study into out/figures, drawn from every
 // algorithm's flights whatever the study writes to trajectories.csv: when it
 // keeps only some (the file would be large), the outputs are written once
@@ -532,25 +550,13 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     for (const auto& r : records)
         if (r.contains("key")) done.insert(r["key"].get<std::string>());
 
-    struct Task {
-        std::size_t alg;
-        int uav;  // 0: the pursuit simulation
-        std::string key;
-    };
-    std::vector<Task> tasks;
+    const std::vector<FlightTask> tasks = flight_tasks(study);
     const bool pursuit = study.kind == "uav-pursuit";
-    for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
-        if (pursuit) {
-            tasks.push_back({a, 0, study.algorithms[a].label});
-        } else {
-            for (int id : test_uav_ids(study)) tasks.push_back({a, id, fmt::format("{}/{}", study.algorithms[a].label, id)});
-        }
-    }
     if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
         throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
     if (options.shards > 1 && pursuit)
         throw std::invalid_argument("a pursuit study is one simulation per algorithm: it has no shards");
-    std::vector<Task> pending;
+    std::vector<FlightTask> pending;
     for (std::size_t k = 0; k < tasks.size(); ++k)
         if (static_cast<int>(k % static_cast<std::size_t>(options.shards)) == options.shard && !done.count(tasks[k].key))
             pending.push_back(tasks[k]);
@@ -558,7 +564,7 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     UavRunSummary sum;
     sum.flights_total = static_cast<int>(tasks.size());
     sum.flights_skipped = static_cast<int>(
-        std::count_if(tasks.begin(), tasks.end(), [&](const Task& t) { return done.count(t.key) > 0; }));
+        std::count_if(tasks.begin(), tasks.end(), [&](const FlightTask& t) { return done.count(t.key) > 0; }));
     const std::vector<ScriptedAgent> interference = interference_agents(w);
     {
         LogWriter log(log_file);
@@ -573,7 +579,7 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                 if (!error.empty()) continue;
             }
             try {
-                const Task& t = pending[k];
+                const FlightTask& t = pending[k];
                 const UavAlgorithm& alg = study.algorithms[t.alg];
                 const PscmOptions o = pscm_options(study, w, alg);
                 const auto f0 = std::chrono::steady_clock::now();
@@ -659,7 +665,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     return sum;
 }
 
-
 UavStudy read_uav_study_dir(const std::filesystem::path& dir) {
     const auto file = dir / "uav_study.json";
     std::ifstream in(file);
@@ -704,17 +709,10 @@ UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs
         }
     }
     std::vector<std::string> missing;
-    std::size_t total = 0;
-    for (std::size_t a = 0; a < study.algorithms.size(); ++a) {
-        std::vector<std::string> keys;
-        if (study.kind == "uav-pursuit") keys.push_back(study.algorithms[a].label);
-        else
-            for (int id : test_uav_ids(study)) keys.push_back(fmt::format("{}/{}", study.algorithms[a].label, id));
-        for (const auto& k : keys) {
-            ++total;
-            if (!flights.count(k)) missing.push_back(k);
-        }
-    }
+    const std::vector<FlightTask> tasks = flight_tasks(study);
+    const std::size_t total = tasks.size();
+    for (const auto& t : tasks)
+        if (!flights.count(t.key)) missing.push_back(t.key);
     if (!missing.empty()) {
         std::string list;
         for (std::size_t k = 0; k < missing.size() && k < 10; ++k) list += (k ? ", " : "") + missing[k];
