@@ -75,11 +75,13 @@ TEST(UavSmoke, Scenario1AsTheSpecExpects) {
     expect_spec_smoke(w, flights);
 }
 
-// The spec's expectation for Scenario 2 cannot hold in the spec's own world:
-// missions 3 and 4 run into concave corners of the section 1.6 city that are
-// fixed points of the section 3 cost (UavStall below proves one of them by
-// exhaustive search; docs/uav-planner.md, "Failures"). Kept as written, not
-// loosened, and disabled; run it with --gtest_also_run_disabled_tests.
+// The spec's expectation for Scenario 2 does not hold in the spec's own
+// world: our flights of missions 3 and 4 run into concave corners of the
+// section 1.6 city that are fixed points of the section 3 cost (UavStall
+// below proves one by exhaustive search; SiMIDCS reaches the target in 0 of
+// 30 mission-3 flights; tools/crosscheck replays the flights independently;
+// docs/uav-planner.md, "Failures"). Kept as written, not loosened, and
+// disabled; run it with --gtest_also_run_disabled_tests.
 TEST(UavSmoke, DISABLED_Scenario2AsTheSpecExpects) {
     World w;
     const auto flights = smoke_flights(ScenarioId::Urban, w);
