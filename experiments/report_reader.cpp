@@ -126,7 +126,11 @@ Report parse_report(const nlohmann::json& j, const std::string& source) {
     const JsonField study = top["study"];
     rep.study.name = study["name"].string();
     const JsonField algorithms = study["algorithms"];
-    for (std::size_t i = 0; i < algorithms.size(); ++i) rep.study.algorithms.push_back(algorithms[i]["label"].string());
+    for (std::size_t i = 0; i < algorithms.size(); ++i) {
+        rep.study.algorithms.push_back(algorithms[i]["label"].string());
+        if (algorithms[i].has("max_fes"))
+            rep.study.own_max_fes.emplace_back(rep.study.algorithms.back(), algorithms[i]["max_fes"].number());
+    }
     const JsonField problems = study["problems"];
     for (std::size_t i = 0; i < problems.size(); ++i) rep.study.problems.push_back(problems[i]["label"].string());
     rep.study.runs = study.has("runs") ? study["runs"].integer() : 0;

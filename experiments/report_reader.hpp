@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -52,6 +53,7 @@ struct ResultRecord {
 struct StudyInfo {
     std::string name;
     std::vector<std::string> algorithms;  // labels, study order
+    std::vector<std::pair<std::string, double>> own_max_fes;  // (label, max_fes) of algorithms with their own budget
     std::vector<std::string> problems;    // labels, study order
     int runs = 0;
     double max_fes = 0;

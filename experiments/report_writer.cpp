@@ -98,8 +98,9 @@ RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& reco
         const auto& t = tasks[it->second];
         const auto& alg = study.algorithms[static_cast<std::size_t>(t.algorithm)];
         const auto& prob = study.problems[static_cast<std::size_t>(t.problem)];
-        bool trace_ok = r.trace.size() == study.checkpoints.size();
-        for (std::size_t k = 0; trace_ok && k < r.trace.size(); ++k) trace_ok = r.trace[k].fes == study.checkpoints[k];
+        const auto& checkpoints = checkpoints_of(study, alg);
+        bool trace_ok = r.trace.size() == checkpoints.size();
+        for (std::size_t k = 0; trace_ok && k < r.trace.size(); ++k) trace_ok = r.trace[k].fes == checkpoints[k];
         if (r.seed != t.seed || r.optimizer != alg.name || r.problem_id != prob.id || !trace_ok) {
             c.foreign.push_back(fmt::format("{} (seed {}, optimizer {}, problem {}: not this study's run)", key,
                                             seed_to_hex(r.seed), r.optimizer, r.problem_id));
@@ -164,7 +165,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                 res["optimum"] = first.optimum ? number(*first.optimum) : json(nullptr);
                 json runs = json::array();
                 std::vector<double> errors;
-                std::vector<std::vector<double>> at(study.checkpoints.size());
+                std::vector<std::vector<double>> at(checkpoints_of(study, alg).size());
                 for (int r = 0; r < study.runs; ++r) {
                     const RunRecord& rec = check.records.at(next++);
                     json run;
@@ -205,7 +206,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                                   {"max", number(s.max)},
                                   {"ci95", json::array({number(s.ci_low), number(s.ci_high)})}};
                 json conv;
-                conv["fes"] = study.checkpoints;
+                conv["fes"] = checkpoints_of(study, alg);
                 json mean = json::array(), median = json::array(), mn = json::array(), mx = json::array();
                 for (const auto& v : at) {
                     const auto cs = summarise(v);

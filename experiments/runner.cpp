@@ -127,9 +127,9 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
     const Params params(info.name, info.params, alg.params);
     auto opt = info.make(params);
     EvalContext ctx(problem, task.seed,
-                    {.max_fes = study.max_fes,
-                     .population = study.population,
-                     .checkpoints = study.checkpoints,
+                    {.max_fes = budget_of(study, alg),
+                     .population = population_of(study, alg),
+                     .checkpoints = checkpoints_of(study, alg),
                      .record_improvements = study.record_improvements});
     const auto t0 = std::chrono::steady_clock::now();  // timing metadata only
     run_optimizer(*opt, ctx);

@@ -211,7 +211,25 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         if (a.is_string()) {
             alg.name = a.get<std::string>();
         } else {
-            r.only_fields(a, path, {"name", "label", "params"});
+            r.only_fields(a, path, {"name", "label", "params", "max_fes", "population", "checkpoints"});
+            if (a.contains("max_fes"))
+                alg.max_fes = r.integer(a["max_fes"], Reader::child(path, "max_fes"), 1, 1000000000000000LL);
+            if (a.contains("population"))
+                alg.population =
+                    static_cast<int>(r.integer(a["population"], Reader::child(path, "population"), 1, 100000000));
+            if (a.contains("checkpoints")) {
+                const std::string cpath = Reader::child(path, "checkpoints");
+                if (!alg.max_fes) r.fail(cpath, "own checkpoints need the algorithm's own \"max_fes\"");
+                const json& c = a["checkpoints"];
+                if (!c.is_array() || c.empty()) r.fail(cpath, "expected a non-empty array of evaluation counts");
+                std::vector<long long> v;
+                for (std::size_t k = 0; k < c.size(); ++k) v.push_back(r.integer(c[k], Reader::index(cpath, k), 1, *alg.max_fes));
+                std::sort(v.begin(), v.end());
+                v.erase(std::unique(v.begin(), v.end()), v.end());
+                alg.checkpoints = std::move(v);
+            } else if (alg.max_fes) {
+                alg.checkpoints = default_checkpoints(*alg.max_fes);
+            }
             alg.name = r.text(r.required(a, path, "name"), Reader::child(path, "name"));
             if (a.contains("params")) {
                 const json& p = a["params"];
@@ -446,7 +464,11 @@ nlohmann::json study_to_json(const Study& s) {
     for (const auto& a : s.algorithms) {
         json params = json::object();
         for (const auto& [k, v] : a.params) params[k] = v;
-        j["algorithms"].push_back({{"label", a.label}, {"name", a.name}, {"params", params}});
+        json e = {{"label", a.label}, {"name", a.name}, {"params", params}};
+        if (a.max_fes) e["max_fes"] = *a.max_fes;
+        if (a.population) e["population"] = *a.population;
+        if (a.checkpoints) e["checkpoints"] = *a.checkpoints;
+        j["algorithms"].push_back(std::move(e));
     }
     j["problems"] = json::array();
     for (const auto& p : s.problems) {
@@ -494,10 +516,14 @@ void validate_study(const Study& s, const ProblemOptions& options) {
         } catch (const std::invalid_argument& e) {
             throw std::invalid_argument(fmt::format("study {}: algorithm '{}': {}", s.name, a.label, e.what()));
         }
-        if (s.population < info.min_population)
+        if (population_of(s, a) < info.min_population)
             throw std::invalid_argument(fmt::format("study {}: algorithm '{}' ({}) needs a population of at least {} "
-                                                    "(the study has {})",
-                                                    s.name, a.label, info.name, info.min_population, s.population));
+                                                    "(the study gives it {})",
+                                                    s.name, a.label, info.name, info.min_population, population_of(s, a)));
+        const auto& c = checkpoints_of(s, a);
+        if (c.empty() || c.front() < 1 || c.back() > budget_of(s, a))
+            throw std::invalid_argument(fmt::format("study {}: algorithm '{}': checkpoints must lie in [1, max_fes = {}]",
+                                                    s.name, a.label, budget_of(s, a)));
     }
     for (const auto& p : s.problems)
         for (int d : p.dims) {
@@ -512,6 +538,12 @@ void validate_study(const Study& s, const ProblemOptions& options) {
         }
     if (s.checkpoints.empty() || s.checkpoints.front() < 1 || s.checkpoints.back() > s.max_fes)
         throw std::invalid_argument(fmt::format("study {}: checkpoints must lie in [1, max_fes = {}]", s.name, s.max_fes));
+}
+
+long long budget_of(const Study& s, const StudyAlgorithm& a) { return a.max_fes.value_or(s.max_fes); }
+int population_of(const Study& s, const StudyAlgorithm& a) { return a.population.value_or(s.population); }
+const std::vector<long long>& checkpoints_of(const Study& s, const StudyAlgorithm& a) {
+    return a.checkpoints ? *a.checkpoints : s.checkpoints;
 }
 
 std::vector<Task> expand_tasks(const Study& s) {

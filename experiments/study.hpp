@@ -23,6 +23,12 @@ struct StudyAlgorithm {
     std::string label;                          // unique in the study; defaults to the name
     std::string name;                           // the registered optimizer
     std::map<std::string, std::string> params;  // overrides of the defaults, as text
+    // This algorithm's own budget, population and checkpoints (its entry's
+    // "max_fes", "population", "checkpoints"); unset: the study's. An own
+    // max_fes brings own checkpoints: those given, else the default for it.
+    std::optional<long long> max_fes;
+    std::optional<int> population;
+    std::optional<std::vector<long long>> checkpoints;  // resolved
 };
 
 struct StudyProblem {
@@ -59,6 +65,12 @@ struct Study {
     std::string reference;  // an algorithm label; defaults to the first algorithm
     std::vector<PublishedRequest> published;
 };
+
+// What a run of algorithm `a` of study `s` gets: its own value where it has
+// one, else the study's.
+long long budget_of(const Study& s, const StudyAlgorithm& a);
+int population_of(const Study& s, const StudyAlgorithm& a);
+const std::vector<long long>& checkpoints_of(const Study& s, const StudyAlgorithm& a);
 
 // One run of a study: indices into the study's lists, plus its seed.
 struct Task {

@@ -86,6 +86,9 @@ std::string caption(const TableModel& t) {
     std::string s = fmt::format("The {} of the final error, D = {}", statistic_name(t.statistic), t.dim);
     if (t.runs > 0) s += fmt::format(", {} runs", t.runs);
     if (t.max_fes > 0) s += fmt::format(", {} evaluations", t.max_fes);
+    for (std::size_t k = 0; k < t.own_max_fes.size(); ++k)
+        s += fmt::format("{}{}: {}", k == 0 ? " (" : "; ", t.own_max_fes[k].first, t.own_max_fes[k].second);
+    if (!t.own_max_fes.empty()) s += ")";
     return s;
 }
 
@@ -140,6 +143,7 @@ TableModel build_table(const Report& report, const StudyStatistics& st, int dim,
     t.dim = dim;
     t.runs = report.study.runs;
     t.max_fes = report.study.max_fes;
+    for (const auto& [label, fes] : report.study.own_max_fes) t.own_max_fes.emplace_back(label, fes);
     t.baseline = st.baseline;
     t.alpha = st.alpha;
     t.problems = report.problems_at(dim);

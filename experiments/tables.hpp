@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/report_reader.hpp"
@@ -28,6 +29,7 @@ struct TableModel {
     int dim = 0;
     int runs = 0;
     double max_fes = 0;
+    std::vector<std::pair<std::string, double>> own_max_fes;  // algorithms with their own budget (label, max_fes)
     std::string baseline;
     double alpha = 0.05;
     std::vector<std::string> algorithms;        // rows

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "experiments/report_writer.hpp"
+#include "experiments/report_outputs.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/seeding.hpp"
 #include "tests/study_fixtures.hpp"
@@ -283,6 +284,51 @@ TEST_F(Runner, RefusesADirectoryOfAnotherStudyUnlessForced) {
     EXPECT_EQ(s.ran, 3u * 2u * 2u * 2u);
     EXPECT_EQ(lines(dir / "runs.jsonl.replaced-1"), kTasks);
     EXPECT_EQ(load(dir / "report.json")["study"]["runs"], 2);
+}
+
+// An algorithm with its own budget and population: its runs use them, its
+// trace follows its own checkpoints, a resumed run accepts them, and the
+// table caption names the exception.
+TEST(RunnerBudgets, AnAlgorithmsOwnBudgetPopulationAndCheckpoints) {
+    const mh::Study s = mh::parse_study(R"({
+      "name": "budgets",
+      "algorithms": ["RandomSearch",
+                     {"name": "RandomSearch", "label": "RS-long", "max_fes": 750, "population": 3},
+                     {"name": "RandomSearch", "label": "RS-own", "max_fes": 400, "checkpoints": [400, 7, 100]}],
+      "problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [2]}],
+      "runs": 3, "max_fes": 300, "population": 10, "seed": 5
+    })", "budgets.json");
+    EXPECT_EQ(mh::budget_of(s, s.algorithms[0]), 300);
+    EXPECT_EQ(mh::budget_of(s, s.algorithms[1]), 750);
+    EXPECT_EQ(mh::population_of(s, s.algorithms[1]), 3);
+    EXPECT_EQ(mh::population_of(s, s.algorithms[2]), 10);
+    EXPECT_EQ(mh::checkpoints_of(s, s.algorithms[1]), mh::default_checkpoints(750));
+    EXPECT_EQ(mh::checkpoints_of(s, s.algorithms[2]), (std::vector<long long>{7, 100, 400}));
+    const auto dir = scratch("budgets");
+    ASSERT_TRUE(mh::run_study(s, dir, quiet(2)).report_written);
+    const json rep = load(dir / "report.json");
+    std::map<std::string, long long> fes;
+    std::map<std::string, json> conv;
+    for (const auto& res : rep["results"]) {
+        for (const auto& run : res["runs"]) fes[res["algorithm"]] = run["fes"].get<long long>();
+        conv[res["algorithm"]] = res["convergence"]["fes"];
+    }
+    EXPECT_EQ(fes["RandomSearch"], 300);
+    EXPECT_EQ(fes["RS-long"], 750);
+    EXPECT_EQ(fes["RS-own"], 400);
+    EXPECT_EQ(conv["RS-own"], json::parse("[7, 100, 400]"));
+    EXPECT_EQ(conv["RS-long"], json(mh::default_checkpoints(750)));
+    EXPECT_EQ(conv["RandomSearch"], json(mh::default_checkpoints(300)));
+    // the normalised study keeps the overrides; a resumed run finds every run done
+    EXPECT_EQ(mh::study_to_json(mh::read_study_dir(dir)), mh::study_to_json(s));
+    const auto again = mh::run_study(s, dir, quiet(1));
+    EXPECT_EQ(again.ran, 0u);
+    EXPECT_EQ(again.skipped, 9u);
+    mh::analysis::ReportOptions o;
+    o.figures = false;
+    const std::string md = mh::analysis::write_report_outputs(dir, o).markdown;
+    EXPECT_NE(md.find("300 evaluations (RS-long: 750; RS-own: 400)"), std::string::npos) << md;
+    fs::remove_all(dir.parent_path());
 }
 
 TEST(RunnerFailure, AFailingRunStopsTheStudyAndKeepsTheFinishedRuns) {

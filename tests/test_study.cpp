@@ -135,6 +135,43 @@ TEST(Study, PublishedComparisonsAreReadCheckedAndNotPartOfTheIdentity) {
                  {"field 'published[1].name'", "two comparisons named 'comparison'"});
 }
 
+TEST(Study, AlgorithmBudgetOverridesAreCheckedAndNormalised) {
+    auto parse = [](const std::string& algo) {
+        const std::string text = R"({"algorithms": ["RandomSearch", )" + algo +
+                                 R"(], "problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [2]}],
+                                 "runs": 1, "max_fes": 200, "population": 4, "seed": 1})";
+        return [text] { (void)mh::parse_study(text, "bad.json"); };
+    };
+    const Study s = mh::parse_study(
+        R"({"algorithms": ["RandomSearch", {"name": "RandomSearch", "label": "Long", "max_fes": 1000, "population": 7}],
+            "problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [2]}],
+            "runs": 1, "max_fes": 200, "population": 4, "seed": 1})",
+        "ok.json");
+    EXPECT_FALSE(s.algorithms[0].max_fes);
+    EXPECT_EQ(s.algorithms[1].max_fes, 1000);
+    EXPECT_EQ(s.algorithms[1].checkpoints, mh::default_checkpoints(1000));
+    const auto j = mh::study_to_json(s);
+    EXPECT_FALSE(j["algorithms"][0].contains("max_fes"));  // no override, no field: identities of older studies hold
+    EXPECT_EQ(j["algorithms"][1]["max_fes"], 1000);
+    EXPECT_EQ(j["algorithms"][1]["population"], 7);
+    EXPECT_EQ(mh::study_to_json(mh::study_from_json(j, "study.json")), j);
+    EXPECT_NO_THROW(mh::validate_study(s, {}));
+    expect_error(parse(R"({"name": "RandomSearch", "label": "X", "checkpoints": [10]})"),
+                 {"field 'algorithms[1].checkpoints'", "need the algorithm's own \"max_fes\""});
+    expect_error(parse(R"({"name": "RandomSearch", "label": "X", "max_fes": 50, "checkpoints": [10, 60]})"),
+                 {"algorithms[1].checkpoints[1]", "60 is out of range [1, 50]"});
+    expect_error(parse(R"({"name": "RandomSearch", "label": "X", "max_fes": 0})"), {"algorithms[1].max_fes"});
+    expect_error(parse(R"({"name": "RandomSearch", "label": "X", "budget": 10})"),
+                 {"unknown field 'budget'", "max_fes, population, checkpoints"});
+    // the population is checked against each algorithm's minimum with its own value
+    const Study small = mh::parse_study(
+        R"({"algorithms": ["RandomSearch", {"name": "TestHill", "label": "H", "population": 1}],
+            "problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [2]}],
+            "runs": 1, "max_fes": 200, "population": 4, "seed": 1})",
+        "ok.json");
+    EXPECT_EQ(mh::population_of(small, small.algorithms[1]), 1);
+}
+
 TEST(Study, TasksAreOrderedAndSeededByIdentity) {
     const Study s = mh::parse_study(kStudy, "t.json");
     const auto tasks = mh::expand_tasks(s);
