@@ -11,7 +11,7 @@ R = "results"
 seed = json.load(open(f"{R}/cec2022_10d_seed/comparison.json"))
 variants = json.load(open(f"{R}/cec2022_10d_seed/comparison_variants.json"))
 official = json.load(open(f"{R}/cec2022_10d_official/comparison.json"))
-gkso100 = json.load(open(f"{R}/cec2022_10d_gkso100/comparison.json"))
+gkso100 = json.load(open(f"{R}/cec2022_10d_seed/comparison_gkso100.json"))
 
 
 def index(c):
