@@ -85,8 +85,8 @@ bool Engine::evaluate_and_select(std::size_t i, std::span<const double> y) {
 
 // Stages 1 and 3: every candidate depends on its own row only (and on the
 // frozen x_best), so the N evaluations are one batch; the selections made
-// after it equal the reference's one-by-one ones. Entries cut by the budget
-// come back as +inf and are never accepted (the run stops there anyway).
+// after it equal the reference's one-by-one ones. Only the evaluated prefix
+// (what the budget allowed) is selected on; the run stops there anyway.
 bool Engine::batch_and_select() {
     if (ctx_.exhausted()) return false;
     const std::size_t done = ctx_.evaluate_batch(y_, fy_);
@@ -103,11 +103,13 @@ bool Engine::stage1() {
     if (stage_log) stage_log->push_back(1);
     const auto lb = ctx_.lower();
     const auto ub = ctx_.upper();
-    const double inv_it = 1.0 / static_cast<double>(it_);
+    // Divided by it, as §5 and the reference write it (a multiplication by a
+    // precomputed 1/it differs in the last bit for most it > 1).
+    const double it = static_cast<double>(it_);
     for (std::size_t i = 0; i < n_; ++i) {
         const double r = ctx_.rng().uniform();  // one scalar per individual
         for (std::size_t j = 0; j < d_; ++j)   // Y_i = x_i + (lb + r (ub - lb)) / it
-            y_[i * d_ + j] = x_[i * d_ + j] + (lb[j] + r * (ub[j] - lb[j])) * inv_it;
+            y_[i * d_ + j] = x_[i * d_ + j] + (lb[j] + r * (ub[j] - lb[j])) / it;
         clamp_row(i);
     }
     return batch_and_select();

@@ -222,6 +222,47 @@ TEST(GksoRun, ReplayOfInitialisationAndStagesOneToThree) {
     EXPECT_GT(evaluated2, 0);
 }
 
+TEST(GksoEngine, StageOneDividesByTheIteration) {
+    // §5 stage 1: Y_i = x_i + (lb + r (ub - lb)) / it, divided as written. A
+    // multiplication by a precomputed 1/it is not the same number: for
+    // example 5 / 3 = 1.6666666666666667 but 5 * (1 / 3.) = 1.6666666666666665.
+    EXPECT_NE(5.0 / 3.0, 5.0 * (1.0 / 3.0));
+    // Replay the stage-1 draws (one r per individual, after the N D initial
+    // draws) at it = 3, 6 and 7 and compare the candidates bit for bit.
+    mh::test::Sphere p(10, -1, 1);
+    const double lb = -1, ub = 1;
+    const std::size_t n = 5, d = 10;
+    int checked = 0, reciprocal_differs = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        mh::EvalContext ctx(p, seed, {.max_fes = 1000000, .population = static_cast<int>(n)});
+        mh::gkso::Settings s;
+        s.iterations = 10;
+        mh::gkso::Engine e(ctx, s);
+        ASSERT_TRUE(e.initialise());
+        mh::Rng rep(seed);
+        for (std::size_t k = 0; k < n * d; ++k) rep.uniform();
+        for (long long it : {3, 6, 7}) {
+            std::vector<std::vector<double>> x;
+            for (std::size_t i = 0; i < n; ++i) x.emplace_back(e.x(i).begin(), e.x(i).end());
+            e.begin_iteration(it);
+            ASSERT_TRUE(e.stage1());
+            for (std::size_t i = 0; i < n; ++i) {
+                const double r = rep.uniform();
+                for (std::size_t j = 0; j < d; ++j) {
+                    const double step = lb + r * (ub - lb);
+                    const double want = std::clamp(x[i][j] + step / static_cast<double>(it), lb, ub);
+                    const double recip = std::clamp(x[i][j] + step * (1.0 / static_cast<double>(it)), lb, ub);
+                    ASSERT_EQ(e.candidate(i)[j], want) << "seed " << seed << " it " << it << " i " << i << " j " << j;
+                    ++checked;
+                    reciprocal_differs += recip != want;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(checked, 10 * 3 * 5 * 10);
+    EXPECT_GT(reciprocal_differs, 0) << "the cases must tell division from multiplication by 1/it";
+}
+
 TEST(GksoRun, BudgetHorizonAndOverride) {
     mh::test::ShiftedSphere p(10);
     auto used = [&](long long max_fes, int n, const std::map<std::string, std::string>& ov) {
