@@ -2,7 +2,8 @@
 // schedules of section 8.4, the smell strength, the iteration horizon, the
 // evaluations per stage and per iteration (3N to 4N), the order of the
 // stages (an independent replay of stages 1-3 on the evaluation stream), the
-// reuse alternative, and the sanity numbers.
+// reuse alternative, stage 1 divided by it, the exact zero of stage 2 when
+// row 1 is the best, and the sanity numbers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -261,6 +262,43 @@ TEST(GksoEngine, StageOneDividesByTheIteration) {
     }
     EXPECT_EQ(checked, 10 * 3 * 5 * 10);
     EXPECT_GT(reciprocal_differs, 0) << "the cases must tell division from multiplication by 1/it";
+}
+
+TEST(GksoEngine, FirstRowBestGivesAnExactZeroInStageTwo) {
+    // §7 item 3 and docs/algorithms/eo-aha-gkso.md: when row 1 is the best at
+    // the end of an iteration, x_best = x_1, so the next stage-2 candidate is
+    // Y_1 = s (x_best - x_1) = 0 exactly (no x_1 added), inside the box and
+    // evaluated; on the origin sphere that is f = 0, the origin sphere's
+    // exact zeros. Stage 1 cannot move a row that close to 0 (its step is a
+    // whole box point / it).
+    mh::test::SpecSphere p(4, false);
+    int cases = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        mh::EvalContext ctx(p, seed, {.max_fes = 1000000, .population = 10});
+        mh::gkso::Settings s;
+        s.iterations = 40;
+        mh::gkso::Engine e(ctx, s);
+        ASSERT_TRUE(e.initialise());
+        for (long long it = 1; it <= e.t_max(); ++it) {
+            const bool row1_best = e.fit(0) == e.best_fit() && e.fit(0) > 0 && e.fit(0) < 1 &&
+                                   std::equal(e.best().begin(), e.best().end(), e.x(0).begin());
+            e.begin_iteration(it);
+            ASSERT_TRUE(e.stage1());
+            const long long before = ctx.used();
+            ASSERT_TRUE(e.stage2());
+            if (row1_best) {
+                for (double v : e.candidate(0)) EXPECT_EQ(v, 0.0) << "seed " << seed << " it " << it;
+                EXPECT_GE(ctx.used() - before, 1) << "the zero candidate is inside the box, so it is evaluated";
+                EXPECT_EQ(e.fit(0), 0.0);
+                ++cases;
+                break;
+            }
+            ASSERT_TRUE(e.stage3());
+            ASSERT_TRUE(e.stage4());
+            e.end_iteration();
+        }
+    }
+    EXPECT_GE(cases, 5) << "the seeds must reach the situation the test is about";
 }
 
 TEST(GksoRun, BudgetHorizonAndOverride) {
