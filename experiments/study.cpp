@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/json_input.hpp"
 #include "experiments/published.hpp"
 #include "experiments/seeding.hpp"
 #include "optimizers/context.hpp"
@@ -20,77 +21,6 @@ namespace mh {
 namespace {
 
 using nlohmann::json;
-
-// Line numbers of every value of a (valid) JSON text, keyed by the field path
-// in the notation of the error messages: "problems[0].dims[1]".
-class LineMap {
-public:
-    explicit LineMap(const std::string& text) : s_(text) {
-        skip_ws();
-        if (i_ < s_.size()) value("");
-    }
-    int line(const std::string& path) const {
-        for (std::string p = path;;) {
-            if (auto it = lines_.find(p); it != lines_.end()) return it->second;
-            if (p.empty()) return 1;
-            const auto cut = p.find_last_of(".[");
-            p = cut == std::string::npos ? std::string() : p.substr(0, cut);
-        }
-    }
-
-private:
-    void skip_ws() {
-        while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\r' || s_[i_] == '\n')) {
-            if (s_[i_] == '\n') ++line_;
-            ++i_;
-        }
-    }
-    std::string string() {  // at '"'; returns the raw contents (escapes kept)
-        const std::size_t start = ++i_;
-        while (i_ < s_.size() && s_[i_] != '"') i_ += s_[i_] == '\\' ? 2 : 1;
-        return s_.substr(start, std::min(i_++, s_.size()) - start);
-    }
-    void value(const std::string& path) {
-        lines_.emplace(path, line_);
-        if (i_ >= s_.size()) return;
-        const char c = s_[i_];
-        if (c == '{') {
-            ++i_;
-            for (;;) {
-                skip_ws();
-                if (i_ >= s_.size() || s_[i_] == '}') break;
-                if (s_[i_] == ',') { ++i_; continue; }
-                const int key_line = line_;
-                const std::string key = string();
-                const std::string child = path.empty() ? key : path + "." + key;
-                skip_ws();
-                if (i_ < s_.size() && s_[i_] == ':') ++i_;
-                skip_ws();
-                lines_.emplace(child, key_line);
-                value(child);
-            }
-            ++i_;
-        } else if (c == '[') {
-            ++i_;
-            for (int k = 0;;) {
-                skip_ws();
-                if (i_ >= s_.size() || s_[i_] == ']') break;
-                if (s_[i_] == ',') { ++i_; continue; }
-                value(fmt::format("{}[{}]", path, k++));
-            }
-            ++i_;
-        } else if (c == '"') {
-            string();
-        } else {
-            while (i_ < s_.size() && std::string_view(",]} \t\r\n").find(s_[i_]) == std::string_view::npos) ++i_;
-        }
-    }
-
-    const std::string& s_;
-    std::size_t i_ = 0;
-    int line_ = 1;
-    std::map<std::string, int> lines_;
-};
 
 // Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -110,7 +40,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 class Reader {
 public:
-    Reader(const std::string& source, const LineMap* lines) : source_(source), lines_(lines) {}
+    Reader(const std::string& source, const analysis::JsonLineMap* lines) : source_(source), lines_(lines) {}
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
         if (lines_ != nullptr)
@@ -176,7 +106,7 @@ public:
 
 private:
     const std::string& source_;
-    const LineMap* lines_;
+    const analysis::JsonLineMap* lines_;
 };
 
 std::string substitute(std::string label, const std::string& function) {
@@ -442,7 +372,7 @@ Study parse_study(const std::string& text, const std::string& source) {
         // nlohmann's message carries "at line L, column C"
         throw std::invalid_argument(fmt::format("{}: invalid JSON: {}", source, e.what()));
     }
-    const LineMap lines(text);
+    const analysis::JsonLineMap lines(text);
     const Reader r(source, &lines);
     std::string stem = std::filesystem::path(source).stem().string();
     return parse(j, r, stem.empty() ? std::string("study") : stem);

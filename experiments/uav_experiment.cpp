@@ -16,6 +16,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include "experiments/json_input.hpp"
 #include "experiments/uav_figures.hpp"
 #include "experiments/uav_report.hpp"
 #include "optimizers/optimizer.hpp"
@@ -106,35 +107,37 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
     if (!j.contains("algorithms") || !j["algorithms"].is_array() || j["algorithms"].empty())
         bad(source, "algorithms", "must be a non-empty array of names or {name, label, params}");
     std::set<std::string> labels;
-    for (const auto& a : j["algorithms"]) {
+    for (std::size_t i = 0; i < j["algorithms"].size(); ++i) {
+        const json& a = j["algorithms"][i];
+        const std::string at = fmt::format("algorithms[{}]", i);
         UavAlgorithm alg;
         if (a.is_string()) {
             alg.name = alg.label = a.get<std::string>();
         } else if (a.is_object()) {
             for (const auto& [k, v] : a.items())
-                if (k != "name" && k != "label" && k != "params") bad(source, "algorithms." + k, "unknown field");
+                if (k != "name" && k != "label" && k != "params") bad(source, at + "." + k, "unknown field");
             alg.name = get_string(a, source, "name", "");
             alg.label = get_string(a, source, "label", alg.name);
             if (a.contains("params")) {
-                if (!a["params"].is_object()) bad(source, "algorithms.params", "must be an object");
+                if (!a["params"].is_object()) bad(source, at + ".params", "must be an object");
                 for (const auto& [k, v] : a["params"].items())
                     alg.params[k] = v.is_string() ? v.get<std::string>() : v.dump();
             }
         } else {
-            bad(source, "algorithms", "entries must be names or objects");
+            bad(source, at, "entries must be names or objects");
         }
         const AlgorithmInfo* info = Registry::instance().find(alg.name);
         if (!info) {
             std::string names;
             for (const auto& n : Registry::instance().names()) names += (names.empty() ? "" : ", ") + n;
-            bad(source, "algorithms", fmt::format("'{}' is not a registered optimizer (registered: {})", alg.name, names));
+            bad(source, at, fmt::format("'{}' is not a registered optimizer (registered: {})", alg.name, names));
         }
         try {
             Params p(alg.name, info->params, alg.params);
         } catch (const std::exception& e) {
-            bad(source, "algorithms", e.what());
+            bad(source, at + ".params", e.what());
         }
-        if (!labels.insert(alg.label).second) bad(source, "algorithms", fmt::format("label '{}' twice", alg.label));
+        if (!labels.insert(alg.label).second) bad(source, at, fmt::format("label '{}' twice", alg.label));
         s.algorithms.push_back(alg);
     }
     try {
@@ -186,15 +189,28 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
 }
 
 UavStudy load_uav_study(const std::filesystem::path& file) {
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study file", file.string()));
+    std::ostringstream text;
+    text << in.rdbuf();
     json j;
     try {
-        j = json::parse(in);
+        j = json::parse(text.str());
     } catch (const json::parse_error& e) {
         throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
     }
-    return uav_study_from_json(j, file.string());
+    try {
+        return uav_study_from_json(j, file.string());
+    } catch (const std::invalid_argument& e) {
+        // "FILE: field 'F': ..." -> "FILE:LINE: field 'F': ..." (the line of F in the file)
+        const std::string msg = e.what(), head = file.string() + ": field '";
+        if (msg.rfind(head, 0) != 0) throw;
+        const std::size_t end = msg.find('\'', head.size());
+        if (end == std::string::npos) throw;
+        const analysis::JsonLineMap lines(text.str());
+        const int line = lines.line(msg.substr(head.size(), end - head.size()));
+        throw std::invalid_argument(fmt::format("{}:{}: {}", file.string(), line, msg.substr(file.string().size() + 2)));
+    }
 }
 
 bool is_uav_study_file(const std::filesystem::path& file) {

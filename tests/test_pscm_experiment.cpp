@@ -321,6 +321,17 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
     EXPECT_EQ(uav_study_from_json(j, "f.json").dilation_window, DilationWindow::Square);
     EXPECT_TRUE(is_uav_study(j));
     EXPECT_FALSE(is_uav_study({{"name", "cec"}}));
+    // from a file: the message names the line of the field
+    const fs::path f = temp_dir("bad-study") += ".json";
+    std::ofstream(f) << "{\n  \"kind\": \"uav-scenario\",\n  \"scenario\": \"scenario1\",\n"
+                        "  \"algorithms\": [\"SiMIDCS\",\n    {\"name\": \"EO\", \"lable\": \"x\"}]\n}\n";
+    try {
+        load_uav_study(f);
+        ADD_FAILURE() << "accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()), f.string() + ":5: field 'algorithms[1].lable': unknown field");
+    }
+    fs::remove(f);
 }
 
 TEST(UavExperiment, CommittedStudyFilesParse) {
