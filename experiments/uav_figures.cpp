@@ -338,7 +338,7 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
 FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::vector<const Track*>& paths, double zmax) {
     FigureFiles f;
     f.name = "view3d";
-    f.svg = false;  // a surface of thousands of quads: PNG only
+    f.svg = true;  // a surface of thousands of quads: about 1 MB as SVG
     const std::string title = fmt::format("{} {}: 3-D view, first UAV of each mission", c.params.name, alg);
     DatFile dat(fmt::format("# mhbench: UAV 3-D view, {}; positions in m\n", title));
     std::vector<std::string> curves;
@@ -389,7 +389,7 @@ FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::
                "set cblabel 'terrain height (m)'\n"
                "set pm3d corners2color max\n"
                "set key outside right top vertical\n" +
-               analysis::script_outputs(plot, 1100, 850, false);
+               analysis::script_outputs(plot, 1100, 850, true);
     return f;
 }
 
@@ -397,7 +397,7 @@ FigureFiles view3d(const ScenarioContext& c, const std::string& alg, const std::
 FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::string>& algs) {
     FigureFiles f;
     f.name = "altitude_cutaway";
-    f.svg = false;  // 960 curves: PNG only
+    f.svg = true;  // 960 curves: about 2.4 MB as SVG
     const std::string title = fmt::format("{}: altitude cut-away, z against s_k", c.params.name);
     DatFile dat(fmt::format("# mhbench: {}; s_k = ((p - S)_h . (E - S)_h) / |E - S|_h^2 with S, E of the mission (Table 6)\n", title));
     std::string panels;
@@ -429,7 +429,7 @@ FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::st
         panels + "unset multiplot\n";
     f.script = script_head(f.name, title, false) + mission_linetypes() +
                fmt::format("set xlabel 's_k'\nset ylabel 'z (m)'\nset grid\nset yrange [{}:{}]\nunset key\n", zlo, zhi) +
-               analysis::script_outputs(plot, 420 * cols, 380 * rows + 40, false, true);
+               analysis::script_outputs(plot, 420 * cols, 380 * rows + 40, true, true);
     return f;
 }
 
@@ -437,7 +437,7 @@ FigureFiles altitude_cutaway(const ScenarioContext& c, const std::vector<std::st
 FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, const Dgm& planning, double h_safe) {
     FigureFiles f;
     f.name = "terrain_profile_" + analysis::file_stem(alg);
-    f.svg = false;  // the terrain sampled every metre: PNG only
+    f.svg = true;  // the terrain sampled every metre: about 0.3 MB as SVG
     const std::string title = fmt::format("{} {}: altitude and terrain along the first UAV of each mission", c.params.name, alg);
     DatFile dat(fmt::format("# mhbench: {}; h(x, y) from the planning DGM, H_safe = {}\n", title, h_safe));
     std::map<int, const Track*> first;
@@ -473,7 +473,7 @@ FigureFiles terrain_profile(const ScenarioContext& c, const std::string& alg, co
                              panels + "unset multiplot\n";
     f.script = script_head(f.name, title, false) + mission_linetypes() +
                "set xlabel 's_k'\nset ylabel 'height (m)'\nset grid\nset key below horizontal samplen 2\nset yrange [0:*]\n" +
-               analysis::script_outputs(plot, 1100, 450 * std::max(rows, 1) + 40, false, true);
+               analysis::script_outputs(plot, 1100, 450 * std::max(rows, 1) + 40, true, true);
     return f;
 }
 
@@ -513,7 +513,7 @@ void scenario_figures(const fs::path& dir, const TrajectoryData& data, ScenarioC
     for (const auto& a : algs) {
         const auto paths = planned_of(data, a);
         figures.push_back(top_view(c, "top_" + analysis::file_stem(a), fmt::format("{} {}: all {} test UAVs", c.params.name, a, paths.size()),
-                                   paths, {}, false));
+                                   paths, {}, true));
     }
     double zmax = 0;
     for (double v : terrain.physical.values()) zmax = std::max(zmax, v);

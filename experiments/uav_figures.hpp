@@ -95,9 +95,9 @@ struct UavFigureOptions {
 // trajectories.csv.
 // Terrain: DIR/terrain_planning.dgm and terrain_physical.dgm when dumped, else
 // build_world; either must match the checksums of DIR/manifest.json if present.
-// SVG besides PNG only for top_first4, mean_paths and the pursuit figures: the others hold
-// a pm3d surface, 120..960 curves or metre-sampled terrain, whose SVGs are
-// 0.2-2.5 MB each (the top views' heat map is embedded in the SVG as a PNG).
+// Every figure as PNG and SVG (the top views' heat map is embedded in the SVG
+// as a PNG image; the 3-D surface and the 960-curve cut-away make SVGs of
+// 1-2.5 MB).
 analysis::FigureResult write_uav_figures(const std::filesystem::path& results_dir, const std::filesystem::path& figure_dir,
                                          const UavFigureOptions& options = {});
 

@@ -194,8 +194,8 @@ TEST(UavFigures, ScenarioFilesAndData) {
     EXPECT_EQ(grid[11][25], "0");
     EXPECT_EQ(grid[13][25], "0");
     // PNG only but for top_first4 (the 3-D surface, 120-path and densely sampled figures)
-    EXPECT_EQ(mh::test::read_text(out / "view3d.gp").find(".svg"), std::string::npos);
-    EXPECT_EQ(mh::test::read_text(out / "top_A.gp").find(".svg"), std::string::npos);
+    EXPECT_NE(mh::test::read_text(out / "view3d.gp").find("set output outbase.'.svg'"), std::string::npos);
+    EXPECT_NE(mh::test::read_text(out / "top_A.gp").find("set output outbase.'.svg'"), std::string::npos);
     EXPECT_NE(mh::test::read_text(out / "top_first4.gp").find("set output outbase.'.svg'"), std::string::npos);
 }
 
@@ -386,7 +386,9 @@ TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
     const fs::path out = dir / "figures";
     const auto r = write_uav_figures(dir, out);
     EXPECT_EQ(r.message, "");
-    EXPECT_EQ(r.images.size(), 8u);  // 7 PNG, the SVG of top_first4
+    EXPECT_EQ(r.images.size(), 14u);  // 7 figures, each PNG and SVG
+    for (const auto& img : r.images)
+        if (img.extension() == ".png") EXPECT_TRUE(fs::exists(fs::path(img).replace_extension(".svg"))) << img;
     const std::string png = mh::test::read_text(out / "altitude_cutaway.png");
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_NE(mh::test::read_text(out / "top_first4.svg").find("<svg"), std::string::npos);
