@@ -36,4 +36,24 @@ plot 'altitude_cutaway.dat' index 6 using 1:2:3 with lines lc variable lw 0.6 no
 set title 'MSA' noenhanced
 plot 'altitude_cutaway.dat' index 7 using 1:2:3 with lines lc variable lw 0.6 notitle
 unset multiplot
+set terminal svg size 1680,800 dynamic font ',11'
+set output outbase.'.svg'
+set multiplot layout 2,4 title 'scenario1: altitude cut-away, z against s_k (mission 1 red, 2 green, 3 yellow, 4 purple; every test UAV)' noenhanced
+set title 'SiMIDCS' noenhanced
+plot 'altitude_cutaway.dat' index 0 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'AHA' noenhanced
+plot 'altitude_cutaway.dat' index 1 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'AROA' noenhanced
+plot 'altitude_cutaway.dat' index 2 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'DCS' noenhanced
+plot 'altitude_cutaway.dat' index 3 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'EEFO' noenhanced
+plot 'altitude_cutaway.dat' index 4 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'EO' noenhanced
+plot 'altitude_cutaway.dat' index 5 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'GKSO' noenhanced
+plot 'altitude_cutaway.dat' index 6 using 1:2:3 with lines lc variable lw 0.6 notitle
+set title 'MSA' noenhanced
+plot 'altitude_cutaway.dat' index 7 using 1:2:3 with lines lc variable lw 0.6 notitle
+unset multiplot
 set output

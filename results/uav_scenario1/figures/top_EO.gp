@@ -1,5 +1,5 @@
 # mhbench UAV figure: scenario1 EO: all 120 test UAVs
-# Regenerate from this directory: gnuplot top_EO.gp   (writes top_EO.png)
+# Regenerate from this directory: gnuplot top_EO.gp   (writes top_EO.png and top_EO.svg)
 reset  # (several scripts may run in one gnuplot)
 if (!exists("outbase")) outbase = 'top_EO'
 set datafile missing '?'
@@ -32,4 +32,7 @@ plot 'terrain.dat' matrix using (($1 + 0.5) * 4):(($2 + 0.5) * 4):3 with image n
      NaN with lines lt 2 lw 2.5 title 'mission 2', \
      NaN with lines lt 3 lw 2.5 title 'mission 3', \
      NaN with lines lt 4 lw 2.5 title 'mission 4'
+set terminal svg size 900,900 dynamic font ',11'
+set output outbase.'.svg'
+replot
 set output

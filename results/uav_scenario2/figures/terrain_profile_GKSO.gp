@@ -36,4 +36,24 @@ plot 'terrain_profile_GKSO.dat' index 7 using 1:2 with lines lc rgb '#000000' lw
      'terrain_profile_GKSO.dat' index 7 using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{safe}', \
      'terrain_profile_GKSO.dat' index 6 using 1:2 with linespoints lt 4 ps 0.35 lw 1.5 title 'UAV z'
 unset multiplot
+set terminal svg size 1100,940 dynamic font ',11'
+set output outbase.'.svg'
+set multiplot layout 2,2 title 'scenario2 GKSO: altitude and terrain along the first UAV of each mission' noenhanced
+set title 'mission 1, UAV 1' noenhanced
+plot 'terrain_profile_GKSO.dat' index 1 using 1:2 with lines lc rgb '#000000' lw 1.2 title 'h(x,y) (planning DGM)', \
+     'terrain_profile_GKSO.dat' index 1 using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{safe}', \
+     'terrain_profile_GKSO.dat' index 0 using 1:2 with linespoints lt 1 ps 0.35 lw 1.5 title 'UAV z'
+set title 'mission 2, UAV 2' noenhanced
+plot 'terrain_profile_GKSO.dat' index 3 using 1:2 with lines lc rgb '#000000' lw 1.2 title 'h(x,y) (planning DGM)', \
+     'terrain_profile_GKSO.dat' index 3 using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{safe}', \
+     'terrain_profile_GKSO.dat' index 2 using 1:2 with linespoints lt 2 ps 0.35 lw 1.5 title 'UAV z'
+set title 'mission 3, UAV 3' noenhanced
+plot 'terrain_profile_GKSO.dat' index 5 using 1:2 with lines lc rgb '#000000' lw 1.2 title 'h(x,y) (planning DGM)', \
+     'terrain_profile_GKSO.dat' index 5 using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{safe}', \
+     'terrain_profile_GKSO.dat' index 4 using 1:2 with linespoints lt 3 ps 0.35 lw 1.5 title 'UAV z'
+set title 'mission 4, UAV 4' noenhanced
+plot 'terrain_profile_GKSO.dat' index 7 using 1:2 with lines lc rgb '#000000' lw 1.2 title 'h(x,y) (planning DGM)', \
+     'terrain_profile_GKSO.dat' index 7 using 1:3 with lines lc rgb '#1f5fbf' lw 1.2 title 'h + H_{safe}', \
+     'terrain_profile_GKSO.dat' index 6 using 1:2 with linespoints lt 4 ps 0.35 lw 1.5 title 'UAV z'
+unset multiplot
 set output

@@ -33,4 +33,7 @@ splot 'terrain.dat' matrix every 2:2 using (($1 + 0.5) * 5):(($2 + 0.5) * 5):3 w
       NaN with lines lt 2 lw 2.5 title 'mission 2', \
       NaN with lines lt 3 lw 2.5 title 'mission 3', \
       NaN with lines lt 4 lw 2.5 title 'mission 4'
+set terminal svg size 1100,850 dynamic font ',11'
+set output outbase.'.svg'
+replot
 set output
