@@ -69,7 +69,7 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
         bad(source, "kind", fmt::format("'{}' is not one of uav-scenario, uav-pursuit", s.kind));
     static const std::set<std::string> common = {"kind", "name", "algorithms", "profile", "population", "evaluations",
                                                  "run_index", "trajectories", "dump_terrain", "fail_out_of_bounds",
-                                                 "paper_tables", "description"};
+                                                 "paper_tables", "description", "cost"};
     static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions", "dilation_window"};
     for (const auto& [k, v] : j.items()) {
         if (common.count(k)) continue;
@@ -145,6 +145,18 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
     } catch (const std::exception& e) {
         bad(source, "profile", e.what());
     }
+    if (j.contains("cost")) {
+        if (!j["cost"].is_object() || j["cost"].empty()) bad(source, "cost", "must be an object of evaluator constants");
+        for (const auto& [k, v] : j["cost"].items()) {
+            if (!v.is_number()) bad(source, "cost." + k, "must be a number");
+            s.cost[k] = v.get<double>();
+        }
+        try {
+            (void)study_cost(s, CostParams{});
+        } catch (const std::invalid_argument& e) {
+            bad(source, "cost", e.what());
+        }
+    }
     s.population = get_int(j, source, "population", 1, 100000, 30);
     s.evaluations = get_int(j, source, "evaluations", 1, 100000000, 900);
     s.run_index = get_int(j, source, "run_index", 0, 1000000, 0);
@@ -180,6 +192,7 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
     d["missions"] = s.missions;
     if (s.kind == "uav-scenario") d["dilation_window"] = std::string(to_string(s.dilation_window));
     d["profile"] = std::string(to_string(s.profile));
+    if (!s.cost.empty()) d["cost"] = s.cost;
     d["population"] = s.population;
     d["evaluations"] = s.evaluations;
     d["run_index"] = s.run_index;
@@ -234,6 +247,36 @@ UavRunSummary run_uav_study_file(const std::filesystem::path& file, const UavRun
         std::printf("%s: %d flights (%d run, %d from the log) in %.1f s; outputs in %s\n", study.name.c_str(),
                     s.flights_total, s.flights_run, s.flights_skipped, s.wall_seconds, options.out.string().c_str());
     return s;
+}
+
+CostParams study_cost(const UavStudy& s, CostParams c) {
+    c.profile = s.profile;
+    for (const auto& [name, v] : s.cost) {
+        const auto count = [&](const char* what) {
+            if (!(v >= 1 && v <= 1e6 && v == std::floor(v)))
+                throw std::invalid_argument(fmt::format("{} = {} must be a whole number", what, v));
+            return static_cast<int>(v);
+        };
+        if (name == "punish") c.punish = v;
+        else if (name == "h_safe") c.h_safe = v;
+        else if (name == "ground_factor") c.ground_factor = v;
+        else if (name == "alpha") c.alpha = v;
+        else if (name == "r_safe") c.r_safe = v;
+        else if (name == "l_safe") c.l_safe = v;
+        else if (name == "balls") c.balls = count("balls");
+        else if (name == "probes") c.probes = v == 0 ? 0 : count("probes");
+        else if (name == "pal") c.pal = v;
+        else if (name == "inside_guard") c.inside_guard = v;
+        else if (name == "dref_min") c.dref_min = v;
+        else if (name == "rc_gain") c.rc_gain = v;
+        else
+            throw std::invalid_argument(fmt::format(
+                "'{}' is not an evaluator constant (punish, h_safe, ground_factor, alpha, r_safe, l_safe, balls, probes, "
+                "pal, inside_guard, dref_min, rc_gain)",
+                name));
+    }
+    c.validate();
+    return c;
 }
 
 std::uint64_t uav_base_seed(const std::string& algorithm, const std::string& scenario, int run_index) {
@@ -450,7 +493,7 @@ PscmOptions pscm_options(const UavStudy& s, const World& w, const UavAlgorithm& 
     o.evaluations = s.evaluations;
     o.base_seed = uav_base_seed(a.label, w.params.name, s.run_index);
     o.fail_out_of_bounds = s.fail_out_of_bounds;
-    o.cost = w.params.cost;
+    o.cost = w.params.cost;  // the study's constants (run_uav_study applies them to the world's params)
     o.cost.profile = s.profile;
     return o;
 }
@@ -560,7 +603,8 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     }
     write_file_atomic(study_file, study.document.dump(2) + "\n");
 
-    const World w = build_world(study.scenario, study.dilation_window);
+    World w = build_world(study.scenario, study.dilation_window);
+    w.params.cost = study_cost(study, w.params.cost);  // what the planner and the manifest use
     std::vector<json> records = read_log(log_file);
     std::set<std::string> done;
     for (const auto& r : records)

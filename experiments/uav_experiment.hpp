@@ -42,6 +42,9 @@ struct UavStudy {
     std::vector<int> missions = {1, 2, 3, 4};
     Profile profile = Profile::Paper;
     DilationWindow dilation_window = DilationWindow::Square;  // Scenario 2's planning DGM (spec 1.6)
+    // Evaluator constants that differ from Table P (study field "cost", e.g.
+    // {"alpha": 0.0467} for spec 11.5's alternative C3 scale); name -> value.
+    std::map<std::string, double> cost;
     int population = 30;
     long long evaluations = 900;
     int run_index = 0;
@@ -62,6 +65,11 @@ UavStudy load_uav_study(const std::filesystem::path& file);
 
 // The optimizer base seed of section 6.3: FNV-1a 64 of "<algorithm>/<scenario>/<run index>".
 std::uint64_t uav_base_seed(const std::string& algorithm, const std::string& scenario, int run_index);
+
+// The scenario's evaluator constants (Table P) with the study's "cost"
+// overrides and profile applied. Throws std::invalid_argument for an unknown
+// name or an invalid value.
+CostParams study_cost(const UavStudy& s, CostParams base);
 
 // Test UAV ids of the study: mission i gets i, i + 4, ..., the first n of them.
 std::vector<int> test_uav_ids(const UavStudy& s);

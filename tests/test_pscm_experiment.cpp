@@ -238,6 +238,22 @@ TEST(UavExperiment, ShardsMergeToTheUnshardedOutputs) {
     for (const auto& d : {whole, merged, again, o}) fs::remove_all(d);
 }
 
+// The study's "cost" constants reach the planner and the manifest.
+TEST(UavExperiment, CostOverridesReachThePlannerAndTheManifest) {
+    nlohmann::json j = {{"kind", "uav-scenario"}, {"name", "alpha"}, {"scenario", "scenario1"},
+                        {"algorithms", {"RandomSearch"}}, {"uavs_per_mission", 1}, {"missions", {3}}};
+    const fs::path a = temp_dir("cost-a"), b = temp_dir("cost-b");
+    run_uav_study(uav_study_from_json(j, "test"), {.out = a, .threads = 1, .progress = false});
+    j["cost"] = {{"h_safe", 40}};
+    run_uav_study(uav_study_from_json(j, "test"), {.out = b, .threads = 1, .progress = false});
+    const auto ma = nlohmann::json::parse(slurp(a / "manifest.json")), mb = nlohmann::json::parse(slurp(b / "manifest.json"));
+    EXPECT_EQ(ma["evaluator"]["h_safe"], 20);
+    EXPECT_EQ(mb["evaluator"]["h_safe"], 40);
+    EXPECT_NE(slurp(a / "trajectories.csv"), slurp(b / "trajectories.csv"));  // another cost, another flight
+    fs::remove_all(a);
+    fs::remove_all(b);
+}
+
 TEST(UavExperiment, ReadsTheStudyBackFromItsDirectory) {
     for (const char* f : {"uav_scenario2.json", "uav_pursuit.json"}) {
         const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
@@ -311,6 +327,23 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
     k = j;
     k["profile"] = "fast";
     EXPECT_NE(msg(k).find("field 'profile'"), std::string::npos);
+    k = j;
+    k["cost"] = {{"alfa", 0.5}};
+    EXPECT_NE(msg(k).find("field 'cost': 'alfa' is not an evaluator constant"), std::string::npos) << msg(k);
+    k["cost"] = {{"alpha", -1}};
+    EXPECT_NE(msg(k).find("alpha = -1: must be finite and > 0"), std::string::npos) << msg(k);
+    k["cost"] = {{"balls", 2.5}};
+    EXPECT_NE(msg(k).find("balls = 2.5 must be a whole number"), std::string::npos) << msg(k);
+    k["cost"] = {{"alpha", 0.25}, {"h_safe", 30}};
+    {
+        const UavStudy c = uav_study_from_json(k, "f.json");
+        EXPECT_EQ(c.document["cost"]["alpha"], 0.25);
+        const CostParams p = study_cost(c, scenario_params(ScenarioId::Field).cost);
+        EXPECT_EQ(p.alpha, 0.25);
+        EXPECT_EQ(p.h_safe, 30);
+        EXPECT_EQ(p.punish, 5000);
+        EXPECT_FALSE(uav_study_from_json(j, "f.json").document.contains("cost"));  // no override, no field
+    }
     k = j;
     k["dilation_window"] = "round";
     EXPECT_NE(msg(k).find("field 'dilation_window'"), std::string::npos) << msg(k);
