@@ -369,7 +369,8 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
 
 TEST(UavExperiment, CommittedStudyFilesParse) {
     for (const char* f : {"uav_scenario1.json", "uav_scenario2.json", "uav_pursuit.json", "uav_smoke.json",
-                          "uav_scenario1_rc.json", "uav_scenario2_rc.json", "uav_scenario2_disc.json"}) {
+                          "uav_scenario1_rc.json", "uav_scenario2_rc.json", "uav_scenario2_disc.json",
+                          "uav_scenario1_alpha.json"}) {
         const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
         EXPECT_FALSE(s.algorithms.empty()) << f;
     }
