@@ -2,8 +2,8 @@
 #include "experiments/published.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <stdexcept>
 
