@@ -4,8 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
@@ -26,15 +27,16 @@ void write_file_atomic(const std::filesystem::path& target, std::string_view con
         if (ec) throw std::runtime_error(fmt::format("{}: cannot create the directory: {}", target.parent_path().string(), ec.message()));
     }
     const std::filesystem::path tmp = temporary_path(target);
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error(fmt::format("{}: cannot write the file", tmp.string()));
-        out.write(content.data(), static_cast<std::streamsize>(content.size()));
-        out.flush();
-        if (!out) {
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
-        }
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (f == nullptr) throw std::runtime_error(fmt::format("{}: cannot write the file: {}", tmp.string(), std::strerror(errno)));
+    // fsync before the rename: after a crash the target is the old file or the whole new one
+    const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0 &&
+                    ::fsync(::fileno(f)) == 0;
+    const int err = errno;
+    std::fclose(f);
+    if (!ok) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error(fmt::format("{}: write failed: {}", tmp.string(), std::strerror(err)));
     }
     rename_into_place(tmp, target);
 }

@@ -263,18 +263,4 @@ nlohmann::json collect_environment(int threads) {
     };
 }
 
-void write_file_atomic(const std::filesystem::path& file, const std::string& text) {
-    const auto tmp = file.parent_path() / (file.filename().string() + ".tmp." + std::to_string(::getpid()));
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (f == nullptr) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                    ::fsync(::fileno(f)) == 0;
-    std::fclose(f);
-    if (!ok || std::rename(tmp.c_str(), file.c_str()) != 0) {
-        const int err = errno;
-        std::remove(tmp.c_str());
-        throw std::runtime_error(fmt::format("cannot write {}: {}", file.string(), std::strerror(err)));
-    }
-}
-
 }  // namespace mh

@@ -46,8 +46,4 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
 // CPU model (/proc/cpuinfo), host name, the UTC date (metadata only), threads.
 nlohmann::json collect_environment(int threads);
 
-// Writes `text` to `file` through a temporary file in the same folder and a
-// rename, so readers see the old file or the new one, never a part.
-void write_file_atomic(const std::filesystem::path& file, const std::string& text);
-
 }  // namespace mh

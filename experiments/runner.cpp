@@ -21,9 +21,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/output_files.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh {
+
+using analysis::write_file_atomic;
 namespace {
 
 namespace fs = std::filesystem;

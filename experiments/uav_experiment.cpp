@@ -17,12 +17,15 @@
 #include <unistd.h>
 
 #include "experiments/json_input.hpp"
+#include "experiments/output_files.hpp"
 #include "experiments/uav_figures.hpp"
 #include "experiments/uav_report.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/rng.hpp"
 
 namespace mh::uav {
+
+using analysis::write_file_atomic;
 
 using nlohmann::json;
 
@@ -400,18 +403,6 @@ FlightRecord flight_from_json(const json& j) {
     }
 }
 
-void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
-    const auto tmp = std::filesystem::path(file.string() + ".tmp");
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
-        out << content;
-        out.flush();
-        if (!out) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
-    }
-    std::filesystem::rename(tmp, file);
-}
-
 namespace {
 
 // Reads DIR/flights.jsonl: complete lines only; a torn last line is cut off.
@@ -566,7 +557,6 @@ void draw_figures(const UavStudy& study, const World& w, const std::vector<json>
         UavStudy every = study;
         every.trajectories = {"*"};
         std::filesystem::remove_all(scratch);
-        std::filesystem::create_directories(scratch);
         write_uav_outputs(every, w, records, scratch);
         from = scratch;
     }

@@ -152,7 +152,5 @@ struct FlightRecord {
 nlohmann::json flight_to_json(const FlightRecord& r);
 FlightRecord flight_from_json(const nlohmann::json& j);  // throws std::invalid_argument
 
-// Writes `content` to `file` through a temporary file and a rename.
-void write_file_atomic(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace mh::uav

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "experiments/build_info.hpp"
+#include "experiments/output_files.hpp"
 #include "optimizers/optimizer.hpp"
 #include "planning/terrain_field.hpp"
 #include "planning/terrain_io.hpp"
@@ -19,6 +20,8 @@
 
 
 namespace mh::uav {
+
+using analysis::write_file_atomic;
 
 using nlohmann::json;
 
