@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/json_numbers.hpp"
 #include "experiments/output_files.hpp"
 
 namespace mh::analysis {
@@ -36,11 +37,6 @@ std::string num(double v, int digits = 4) {
     if (std::isnan(v)) return "nan";
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
     return fmt::format("{:.{}g}", v, digits);
-}
-
-nlohmann::json json_number(double v) {
-    if (std::isfinite(v)) return v;
-    return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
 }
 
 }  // namespace
@@ -208,7 +204,7 @@ nlohmann::json comparison_json(const Comparison& c) {
                          {"published", {{"mean", cell.published_mean}, {"std", cell.published_std}, {"n", cell.published_n}}}};
         if (cell.have_ours) {
             e["ours"] = {{"mean", cell.our_mean}, {"std", cell.our_std}, {"n", cell.our_n}};
-            e["t"] = json_number(cell.welch.t);
+            e["t"] = number_or_text(cell.welch.t);
             e["df"] = cell.welch.df;
             e["p"] = cell.welch.p;
             e["within_rounding"] = cell.within_rounding;

@@ -20,6 +20,7 @@
 #include "experiments/seeding.hpp"
 #include "experiments/statistics.hpp"
 #include "experiments/build_info.hpp"
+#include "experiments/json_numbers.hpp"
 #include "optimizers/optimizer.hpp"
 
 
@@ -28,7 +29,6 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json record_identity(const RunRecord& r) {
     json j = record_to_json(r);
@@ -162,7 +162,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                 res["dim"] = dim;
                 res["bounds"] = prob.bounds ? json::array({prob.bounds->first, prob.bounds->second}) : json(nullptr);
                 const RunRecord& first = check.records.at(next);
-                res["optimum"] = first.optimum ? number(*first.optimum) : json(nullptr);
+                res["optimum"] = first.optimum ? finite_or_null(*first.optimum) : json(nullptr);
                 json runs = json::array();
                 std::vector<double> errors;
                 std::vector<std::vector<double>> at(checkpoints_of(study, alg).size());
@@ -171,17 +171,17 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                     json run;
                     run["run"] = rec.run;
                     run["seed"] = seed_to_hex(rec.seed);
-                    run["best_value"] = number(rec.best_value);
-                    run["error"] = number(rec.error);
+                    run["best_value"] = finite_or_null(rec.best_value);
+                    run["error"] = finite_or_null(rec.error);
                     run["fes"] = rec.fes;
                     run["wall_seconds"] = rec.wall_seconds;
                     json bp = json::array();
-                    for (double v : rec.best_point) bp.push_back(number(v));
+                    for (double v : rec.best_point) bp.push_back(finite_or_null(v));
                     run["best_point"] = bp;
                     // additions to the format: the run's own convergence trace
                     json tr = json::array();
                     for (std::size_t k = 0; k < rec.trace.size(); ++k) {
-                        tr.push_back(number(rec.trace[k].best_error));
+                        tr.push_back(finite_or_null(rec.trace[k].best_error));
                         at[k].push_back(rec.trace[k].best_error);
                     }
                     run["trace"] = tr;
@@ -189,7 +189,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                         json fes = json::array(), err = json::array();
                         for (const auto& p : rec.improvements) {
                             fes.push_back(p.fes);
-                            err.push_back(number(p.best_error));
+                            err.push_back(finite_or_null(p.best_error));
                         }
                         run["improvements"] = {{"fes", fes}, {"error", err}};
                     }
@@ -199,21 +199,21 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                 res["runs"] = runs;
                 const auto s = summarise(errors);
                 res["summary"] = {{"n", s.n},
-                                  {"mean", number(s.mean)},
-                                  {"std", number(s.std)},
-                                  {"median", number(s.median)},
-                                  {"min", number(s.min)},
-                                  {"max", number(s.max)},
-                                  {"ci95", json::array({number(s.ci_low), number(s.ci_high)})}};
+                                  {"mean", finite_or_null(s.mean)},
+                                  {"std", finite_or_null(s.std)},
+                                  {"median", finite_or_null(s.median)},
+                                  {"min", finite_or_null(s.min)},
+                                  {"max", finite_or_null(s.max)},
+                                  {"ci95", json::array({finite_or_null(s.ci_low), finite_or_null(s.ci_high)})}};
                 json conv;
                 conv["fes"] = checkpoints_of(study, alg);
                 json mean = json::array(), median = json::array(), mn = json::array(), mx = json::array();
                 for (const auto& v : at) {
                     const auto cs = summarise(v);
-                    mean.push_back(number(cs.mean));
-                    median.push_back(number(cs.median));
-                    mn.push_back(number(cs.min));
-                    mx.push_back(number(cs.max));
+                    mean.push_back(finite_or_null(cs.mean));
+                    median.push_back(finite_or_null(cs.median));
+                    mn.push_back(finite_or_null(cs.min));
+                    mx.push_back(finite_or_null(cs.max));
                 }
                 conv["mean"] = mean;
                 conv["median"] = median;

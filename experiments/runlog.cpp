@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "experiments/json_numbers.hpp"
 #include "experiments/seeding.hpp"
 
 namespace mh {
@@ -20,7 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double number_from(const json& v) {
     if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
     return v.get<double>();
@@ -30,7 +30,7 @@ json trace_json(const std::vector<TracePoint>& t) {
     json fes = json::array(), err = json::array();
     for (const auto& p : t) {
         fes.push_back(p.fes);
-        err.push_back(number(p.best_error));
+        err.push_back(finite_or_null(p.best_error));
     }
     return {{"fes", fes}, {"error", err}};
 }
@@ -58,13 +58,13 @@ nlohmann::json record_to_json(const RunRecord& r) {
     j["dim"] = r.dim;
     j["run"] = r.run;
     j["seed"] = seed_to_hex(r.seed);
-    j["optimum"] = r.optimum ? number(*r.optimum) : json(nullptr);
-    j["best_value"] = number(r.best_value);
-    j["error"] = number(r.error);
+    j["optimum"] = r.optimum ? finite_or_null(*r.optimum) : json(nullptr);
+    j["best_value"] = finite_or_null(r.best_value);
+    j["error"] = finite_or_null(r.error);
     j["fes"] = r.fes;
     j["wall_seconds"] = r.wall_seconds;
     json bp = json::array();
-    for (double v : r.best_point) bp.push_back(number(v));
+    for (double v : r.best_point) bp.push_back(finite_or_null(v));
     j["best_point"] = bp;
     j["trace"] = trace_json(r.trace);
     if (!r.improvements.empty()) j["improvements"] = trace_json(r.improvements);

@@ -9,16 +9,9 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/json_numbers.hpp"
+
 namespace mh::analysis {
-namespace {
-
-// JSON has no infinity: write it as a string.
-nlohmann::json number_or_text(double v) {
-    if (std::isfinite(v)) return v;
-    return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-}
-
-}  // namespace
 
 const WilcoxonCell* StudyStatistics::find(const std::string& algorithm, const std::string& problem, int dim) const {
     for (const auto& w : wilcoxon)

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "experiments/json_input.hpp"
+#include "experiments/json_numbers.hpp"
 #include "experiments/output_files.hpp"
 #include "experiments/uav_figures.hpp"
 #include "experiments/uav_report.hpp"
@@ -329,7 +330,6 @@ LowerBound straight_line_bound(Vec3 start, Vec3 end, double target_radius, doubl
 
 namespace {
 
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double num_of(const json& v) { return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>(); }
 
 }  // namespace
@@ -348,9 +348,9 @@ json flight_to_json(const FlightRecord& r) {
     j["offender"] = f.offender;
     j["length"] = f.length;
     j["final_distance"] = f.final_distance;
-    j["min_terrain_clearance"] = num(f.min_terrain_clearance);
-    j["min_obstacle_clearance"] = num(f.min_obstacle_clearance);
-    j["min_uav_clearance"] = num(f.min_uav_clearance);
+    j["min_terrain_clearance"] = finite_or_null(f.min_terrain_clearance);
+    j["min_obstacle_clearance"] = finite_or_null(f.min_obstacle_clearance);
+    j["min_uav_clearance"] = finite_or_null(f.min_uav_clearance);
     j["out_of_bounds_steps"] = f.out_of_bounds_steps;
     j["penalised_steps"] = f.penalised_steps;
     j["wall_seconds"] = r.wall_seconds;
