@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh::aha {
@@ -134,8 +135,7 @@ bool Engine::initialise() {
     // max_fes <= N only (the first max_fes of) these are evaluated (§3).
     const auto lb = ctx_.lower();
     const auto ub = ctx_.upper();
-    for (std::size_t i = 0; i < n_; ++i)
-        for (std::size_t j = 0; j < d_; ++j) x_[i * d_ + j] = ctx_.rng().uniform(lb[j], ub[j]);
+    sample_box(ctx_.rng(), lb, ub, x_);
     // §4 step 2 / §5.3: the reference's own best-so-far is read by no
     // operator; the context keeps the best over every evaluation (§6).
     return ctx_.evaluate_batch(x_, fit_) == n_;
@@ -183,7 +183,7 @@ int Engine::migrate() {
         if (fit_[j] > fit_[w]) w = j;
     const auto lb = ctx_.lower();
     const auto ub = ctx_.upper();
-    for (std::size_t j = 0; j < d_; ++j) x_[w * d_ + j] = ctx_.rng().uniform(lb[j], ub[j]);
+    sample_box(ctx_.rng(), lb, ub, std::span<double>(x_).subspan(w * d_, d_));
     if (ctx_.exhausted()) return -1;
     fit_[w] = ctx_.evaluate(std::span<const double>(x_).subspan(w * d_, d_));
     vt_.after_migration(static_cast<int>(w));

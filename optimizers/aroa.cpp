@@ -15,6 +15,7 @@
 #include <numeric>
 
 #include "optimizers/attraction_repulsion.hpp"
+#include "optimizers/box.hpp"
 
 namespace mh {
 
@@ -129,8 +130,7 @@ void AROA::minimise(EvalContext& ctx) {
     };
 
     // Section 4: uniform initial population, evaluated; memory = population.
-    for (std::size_t i = 0; i < N; ++i)
-        for (std::size_t d = 0; d < D; ++d) X[i * D + d] = lb[d] + rng.uniform() * range[d];
+    sample_box(rng, lb, ub, X);
     evaluate();
     Xmem = X;
     Fmem = F;

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <vector>
 
+#include "optimizers/box.hpp"
 #include "optimizers/dcs_common.hpp"
 #include "optimizers/linnik.hpp"
 #include "optimizers/optimizer.hpp"
@@ -71,8 +72,7 @@ public:
         for (int r = 1; r <= n; ++r) phi[static_cast<std::size_t>(r - 1)] = dcs::phi(r, n);
 
         // Section 4: uniform initial population (already inside the box).
-        for (std::size_t i = 0; i < N; ++i)
-            for (std::size_t d = 0; d < D; ++d) X[i * D + d] = lb[d] + rng.uniform() * (ub[d] - lb[d]);
+        sample_box(rng, lb, ub, X);
         // A budget below N evaluates the first max_fes points (the rest +inf) and ends the run.
         ctx.evaluate_batch(X, f);
 
@@ -102,7 +102,7 @@ public:
                 if (rank == n && rng.uniform() < pc_) {
                     // Low Performer: a point on the box diagonal (one scalar), or per dimension (item 7).
                     if (low_vector_) {
-                        for (std::size_t d = 0; d < D; ++d) v[d] = lb[d] + rng.uniform() * (ub[d] - lb[d]);
+                        sample_box(rng, lb, ub, v);
                     } else {
                         const double u = rng.uniform();
                         for (std::size_t d = 0; d < D; ++d) v[d] = lb[d] + u * (ub[d] - lb[d]);

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh::eefo {
@@ -70,10 +71,7 @@ Search::Search(const Settings& s, std::span<const double> lb, std::span<const do
 }
 
 void Search::initialise_positions(Rng& rng) {
-    for (int i = 0; i < n_; ++i) {
-        auto x = row(i);
-        for (int d = 0; d < d_; ++d) x[d] = lb_[d] + rng.uniform() * (ub_[d] - lb_[d]);
-    }
+    for (int i = 0; i < n_; ++i) sample_box(rng, lb_, ub_, row(i));
     mean_dirty_ = true;
 }
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh::eo {
@@ -180,8 +181,7 @@ public:
 
         // §4 step 1: uniform initial concentrations, not evaluated yet.
         std::vector<double> c(n * d);
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = 0; j < d; ++j) c[i * d + j] = ctx.rng().uniform(lb[j], ub[j]);
+        sample_box(ctx.rng(), lb, ub, c);
         std::vector<double> fit(n);
 
         if (t_max == 0) {  // §3: max_fes < N, evaluate the first max_fes particles and stop

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh::gkso {
@@ -52,8 +53,7 @@ void Engine::clamp_row(std::size_t i) {
 bool Engine::initialise() {
     const auto lb = ctx_.lower();
     const auto ub = ctx_.upper();
-    for (std::size_t i = 0; i < n_; ++i)  // §4 step 1
-        for (std::size_t j = 0; j < d_; ++j) x_[i * d_ + j] = ctx_.rng().uniform(lb[j], ub[j]);
+    sample_box(ctx_.rng(), lb, ub, x_);  // §4 step 1
     if (ctx_.exhausted() || ctx_.evaluate_batch(x_, fit_) < n_) return false;  // §4 step 2
     // §4 step 3: <= so the last of equal minima wins. (x_best starts at x_0 so
     // that it is defined even if every value is NaN.)
@@ -169,15 +169,15 @@ bool Engine::stage4() {
             const double f1 = rng.uniform(-1.0, 1.0);
             const double f2 = rng.uniform(-1.0, 1.0);
             const double rho = sch_.alpha * (2.0 * rng.uniform() - 1.0);
-            for (std::size_t j = 0; j < d_; ++j) xk[j] = rng.uniform(lb[j], ub[j]);  // X_k, a box point
+            sample_box(rng, lb, ub, xk);  // X_k, a box point
             const bool l1 = rng.uniform() < 0.5;
             const double v1 = rng.uniform(), v2 = rng.uniform(), v3 = rng.uniform();  // always three draws
             const double u1 = l1 ? 2.0 * v1 : 1.0;
             const double u2 = l1 ? v2 : 1.0;
             const double u3 = l1 ? v3 : 1.0;
             const bool l2 = rng.uniform() < 0.5;
-            for (std::size_t j = 0; j < d_; ++j) q1[j] = rng.uniform(lb[j], ub[j]);
-            for (std::size_t j = 0; j < d_; ++j) q2[j] = rng.uniform(lb[j], ub[j]);
+            sample_box(rng, lb, ub, q1);
+            sample_box(rng, lb, ub, q2);
             const std::size_t r1 = rng.below(n_);
             const std::size_t r2 = rng.below(n_);
             const double* xpk = x_.data() + k * d_;  // current row k (sees this stage's replacements)

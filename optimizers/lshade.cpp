@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "optimizers/box.hpp"
+
 namespace mh {
 
 using namespace shade;
@@ -87,8 +89,7 @@ void Lshade::minimise(EvalContext& ctx) {
 
     // §4.1-2: uniform initialisation, evaluated in index order. A budget below
     // N_init evaluates only the first max_fes points and ends the run (§2).
-    for (std::size_t i = 0; i < un; ++i)
-        for (std::size_t j = 0; j < d; ++j) pop[i * d + j] = rng.uniform(lb[j], ub[j]);
+    sample_box(rng, lb, ub, pop);
     if (ctx.evaluate_batch(pop, fit) < un) return;
 
     // §3, §4.3-5: archive, memories, p-best pool.

@@ -12,6 +12,7 @@
 // repair_rotated_trials = true applies the midpoint repair to those trials and
 // then every evaluated point is inside.
 #include "optimizers/lshade_cnepsin.hpp"
+#include "optimizers/box.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -108,8 +109,7 @@ void LshadeCnEpSin::minimise(EvalContext& ctx) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dim);
 
     // §4.1-2.
-    for (std::size_t i = 0; i < un; ++i)
-        for (std::size_t j = 0; j < d; ++j) pop[i * d + j] = rng.uniform(lb[j], ub[j]);
+    sample_box(rng, lb, ub, pop);
     if (ctx.evaluate_batch(pop, fit) < un) return;
 
     // §4.3-6.

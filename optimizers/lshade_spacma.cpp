@@ -8,6 +8,7 @@
 // Default behaviour: the authors' MATLAB code; section-7 alternatives are
 // parameters.
 #include "optimizers/lshade_spacma.hpp"
+#include "optimizers/box.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -106,8 +107,7 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
     succ.reserve(un);
 
     // §4.1.
-    for (std::size_t i = 0; i < un; ++i)
-        for (std::size_t j = 0; j < d; ++j) pop[i * d + j] = rng.uniform(lb[j], ub[j]);
+    sample_box(rng, lb, ub, pop);
     if (ctx.evaluate_batch(pop, fit) < un) return;
 
     // §4.2-3: memories and archive.

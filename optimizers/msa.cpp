@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh::msa {
@@ -71,10 +72,7 @@ Search::Search(const Settings& s, std::span<const double> lb, std::span<const do
 }
 
 void Search::initialise_positions(Rng& rng) {
-    for (int i = 0; i < n_; ++i) {
-        auto x = row(i);
-        for (int j = 0; j < d_; ++j) x[j] = lb_[j] + rng.uniform() * (ub_[j] - lb_[j]);
-    }
+    for (int i = 0; i < n_; ++i) sample_box(rng, lb_, ub_, row(i));
 }
 
 void Search::set_initial_values(std::span<const double> f, Rng& rng) {

@@ -4,6 +4,7 @@
 // evaluated in batches of the requested population size.
 #include <vector>
 
+#include "optimizers/box.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh {
@@ -31,8 +32,7 @@ public:
             const auto n = static_cast<std::size_t>(std::min<long long>(ctx.population(), ctx.remaining()));
             xs.resize(n * d);
             f.resize(n);
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t j = 0; j < d; ++j) xs[i * d + j] = ctx.rng().uniform(lb[j], ub[j]);
+            sample_box(ctx.rng(), lb, ub, xs);
             ctx.evaluate_batch(xs, f);
         }
     }

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "optimizers/attraction_repulsion.hpp"
+#include "optimizers/box.hpp"
 #include "optimizers/dcs_common.hpp"
 #include "optimizers/halton.hpp"
 #include "optimizers/linnik.hpp"
@@ -158,8 +159,7 @@ void SiMIDCS::minimise(EvalContext& ctx) {
 
     // Section 4: initial population (deterministic Halton-RR2 by default).
     if (s_.init == "uniform") {
-        for (std::size_t i = 0; i < N; ++i)
-            for (std::size_t d = 0; d < D; ++d) X[i * D + d] = lb[d] + rng.uniform() * (ub[d] - lb[d]);
+        sample_box(rng, lb, ub, X);
     } else {
         const bool skip = s_.init == "halton-rr2";
         const auto u = halton::rr2_points(N, dim, skip ? 1000 : 0, skip ? 100 : 0);
