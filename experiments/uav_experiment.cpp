@@ -37,11 +37,20 @@ bool is_uav_study(const json& j) {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& source, const std::string& field, const std::string& what) {
-    throw std::invalid_argument(fmt::format("{}: field '{}': {}", source, field, what));
+// Where a study comes from, for messages: its name and, when read from a
+// file, the line of every field ("FILE:LINE: field 'F': ...").
+struct Source {
+    const std::string& name;
+    const analysis::JsonLineMap* lines = nullptr;
+};
+
+[[noreturn]] void bad(const Source& source, const std::string& field, const std::string& what) {
+    if (source.lines != nullptr)
+        throw std::invalid_argument(fmt::format("{}:{}: field '{}': {}", source.name, source.lines->line(field), field, what));
+    throw std::invalid_argument(fmt::format("{}: field '{}': {}", source.name, field, what));
 }
 
-int get_int(const json& j, const std::string& source, const char* field, long long lo, long long hi, long long def) {
+int get_int(const json& j, const Source& source, const char* field, long long lo, long long hi, long long def) {
     if (!j.contains(field)) return static_cast<int>(def);
     const json& v = j[field];
     if (!v.is_number_integer()) bad(source, field, "must be an integer");
@@ -50,13 +59,13 @@ int get_int(const json& j, const std::string& source, const char* field, long lo
     return static_cast<int>(x);
 }
 
-bool get_bool(const json& j, const std::string& source, const char* field, bool def) {
+bool get_bool(const json& j, const Source& source, const char* field, bool def) {
     if (!j.contains(field)) return def;
     if (!j[field].is_boolean()) bad(source, field, "must be true or false");
     return j[field].get<bool>();
 }
 
-std::string get_string(const json& j, const std::string& source, const char* field, const std::string& def) {
+std::string get_string(const json& j, const Source& source, const char* field, const std::string& def) {
     if (!j.contains(field)) return def;
     if (!j[field].is_string()) bad(source, field, "must be a string");
     return j[field].get<std::string>();
@@ -64,10 +73,11 @@ std::string get_string(const json& j, const std::string& source, const char* fie
 
 }  // namespace
 
-UavStudy uav_study_from_json(const json& j, const std::string& source) {
-    if (!j.is_object()) throw std::invalid_argument(source + ": a UAV study must be a JSON object");
+UavStudy uav_study_from_json(const json& j, const std::string& source_name, const analysis::JsonLineMap* lines) {
+    if (!j.is_object()) throw std::invalid_argument(source_name + ": a UAV study must be a JSON object");
+    const Source source{source_name, lines};
     UavStudy s;
-    s.source = source;
+    s.source = source_name;
     s.kind = get_string(j, source, "kind", "");
     if (s.kind != "uav-scenario" && s.kind != "uav-pursuit")
         bad(source, "kind", fmt::format("'{}' is not one of uav-scenario, uav-pursuit", s.kind));
@@ -208,26 +218,17 @@ UavStudy uav_study_from_json(const json& j, const std::string& source) {
 UavStudy load_uav_study(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study file", file.string()));
-    std::ostringstream text;
-    text << in.rdbuf();
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
     json j;
     try {
-        j = json::parse(text.str());
+        j = json::parse(text);
     } catch (const json::parse_error& e) {
         throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
     }
-    try {
-        return uav_study_from_json(j, file.string());
-    } catch (const std::invalid_argument& e) {
-        // "FILE: field 'F': ..." -> "FILE:LINE: field 'F': ..." (the line of F in the file)
-        const std::string msg = e.what(), head = file.string() + ": field '";
-        if (msg.rfind(head, 0) != 0) throw;
-        const std::size_t end = msg.find('\'', head.size());
-        if (end == std::string::npos) throw;
-        const analysis::JsonLineMap lines(text.str());
-        const int line = lines.line(msg.substr(head.size(), end - head.size()));
-        throw std::invalid_argument(fmt::format("{}:{}: {}", file.string(), line, msg.substr(file.string().size() + 2)));
-    }
+    const analysis::JsonLineMap lines(text);  // refers to `text`
+    return uav_study_from_json(j, file.string(), &lines);
 }
 
 bool is_uav_study_file(const std::filesystem::path& file) {

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/json_input.hpp"
 #include "planning/pscm.hpp"
 #include "planning/scenario.hpp"
 
@@ -60,7 +61,9 @@ struct UavStudy {
 // True if the document is a UAV study (a "kind" starting with "uav-").
 bool is_uav_study(const nlohmann::json& j);
 // Throws std::invalid_argument naming `source` and the offending field.
-UavStudy uav_study_from_json(const nlohmann::json& j, const std::string& source);
+// With `lines` (the line map of the file's text) the messages name the line too.
+UavStudy uav_study_from_json(const nlohmann::json& j, const std::string& source,
+                             const analysis::JsonLineMap* lines = nullptr);
 UavStudy load_uav_study(const std::filesystem::path& file);
 
 // The optimizer base seed of section 6.3: FNV-1a 64 of "<algorithm>/<scenario>/<run index>".
