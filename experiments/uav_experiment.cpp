@@ -547,22 +547,18 @@ std::vector<FlightTask> flight_tasks(const UavStudy& study) {
 }
 
 // The figures of a finished study into out/figures, drawn from every
-// algorithm's flights whatever the study writes to trajectories.csv: when it
-// keeps only some (the file would be large), the outputs are written once
-// more with every trajectory into a scratch directory, drawn, and removed.
+// algorithm's flights whatever the study writes to trajectories.csv (the file
+// would be large): when it keeps only some, the figures get the text of one
+// with every flight.
 void draw_figures(const UavStudy& study, const World& w, const std::vector<json>& records, const std::filesystem::path& out) {
-    const bool all = std::find(study.trajectories.begin(), study.trajectories.end(), "*") != study.trajectories.end();
-    const std::filesystem::path scratch = out / ".figure-input";
-    std::filesystem::path from = out;
-    if (!all) {
+    UavFigureOptions o;
+    if (study.kind == "uav-scenario" &&
+        std::find(study.trajectories.begin(), study.trajectories.end(), "*") == study.trajectories.end()) {
         UavStudy every = study;
         every.trajectories = {"*"};
-        std::filesystem::remove_all(scratch);
-        write_uav_outputs(every, w, records, scratch);
-        from = scratch;
+        o.trajectories = scenario_trajectories_csv(every, w, records);
     }
-    const auto f = write_uav_figures(from, out / "figures");
-    if (!all) std::filesystem::remove_all(scratch);
+    const auto f = write_uav_figures(out, out / "figures", o);
     if (!f.message.empty()) std::fprintf(stderr, "mhbench: figures: %s\n", f.message.c_str());
     std::fprintf(stderr, "mhbench: %zu figures in %s\n", f.images.size(), (out / "figures").string().c_str());
 }

@@ -831,7 +831,8 @@ analysis::FigureResult write_uav_figures(const fs::path& results_dir, const fs::
     if (fs::exists(mean_file, ec)) mean = read_mean_paths(mean_file);
     // Without trajectories.csv the mean paths alone (else the error names trajectories.csv).
     std::optional<TrajectoryData> data;
-    if (!mean || fs::exists(traj, ec)) data = read_trajectories(traj);
+    if (options.trajectories) data = parse_trajectories(*options.trajectories, traj.string() + " (every flight of the run log)");
+    else if (!mean || fs::exists(traj, ec)) data = read_trajectories(traj);
     const std::string scenario = data ? data->scenario : mean->scenario;
     if (data && mean && mean->scenario != scenario)
         throw FigureInputError(fmt::format("{}:2: field 'scenario': '{}', {} has '{}'", mean_file.string(), mean->scenario, traj.string(),

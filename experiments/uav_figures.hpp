@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -76,6 +77,9 @@ std::string mission_colour(int mission);
 
 struct UavFigureOptions {
     analysis::FigureOptions plot;
+    // The text of trajectories.csv to draw from instead of DIR/trajectories.csv
+    // (a run draws every algorithm's flights even when the file keeps fewer).
+    std::optional<std::string> trajectories;
     int terrain_step = 0;  // heat-map / surface cell size in m (0: 4 for Scenario 1, 5 for Scenario 2)
 };
 

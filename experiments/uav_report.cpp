@@ -236,9 +236,8 @@ double spearman(const std::vector<int>& a, const std::vector<int>& b) {
     return 1 - 6 * d2 / (n * (n * n - 1));
 }
 
-void write_scenario(const UavStudy& study, const World& w, const std::vector<json>& records,
-                    const std::filesystem::path& out) {
-    const std::string scen = w.params.name;
+// The flights of the run log in output order: algorithm in study order, then UAV id.
+std::vector<FlightRecord> sorted_flights(const UavStudy& study, const std::vector<json>& records) {
     std::map<std::string, std::size_t> alg_index;
     for (std::size_t a = 0; a < study.algorithms.size(); ++a) alg_index[study.algorithms[a].label] = a;
     std::vector<FlightRecord> flights;
@@ -247,26 +246,41 @@ void write_scenario(const UavStudy& study, const World& w, const std::vector<jso
         const auto ia = alg_index.at(a.algorithm), ib = alg_index.at(b.algorithm);
         return ia != ib ? ia < ib : a.flight.id < b.flight.id;
     });
-    const auto ms = missions(w.params.id);
+    return flights;
+}
 
-    // uav_summary.csv, trajectories.csv
-    std::string summary, traj = kTrajHeader;
-    summary_header(summary);
+std::string trajectories_text(const UavStudy& study, const World& w, const std::vector<FlightRecord>& flights) {
+    const std::string scen = w.params.name;
+    std::string traj = kTrajHeader;
     std::size_t longest = 0;
-    bool any_traj = false;
+    bool any = false;
     for (const auto& r : flights) {
-        summary_row(summary, scen, r);
         if (wants_trajectories(study, r.algorithm)) {
             trajectory_rows(traj, scen, r);
-            any_traj = true;
+            any = true;
         }
         longest = std::max(longest, r.flight.waypoints.size());
     }
+    if (!any) return {};
+    for (const auto& a : interference_agents(w)) scripted_rows(traj, scen, a, longest);
+    return traj;
+}
+
+void write_scenario(const UavStudy& study, const World& w, const std::vector<json>& records,
+                    const std::filesystem::path& out) {
+    const std::string scen = w.params.name;
+    std::map<std::string, std::size_t> alg_index;
+    for (std::size_t a = 0; a < study.algorithms.size(); ++a) alg_index[study.algorithms[a].label] = a;
+    const std::vector<FlightRecord> flights = sorted_flights(study, records);
+    const auto ms = missions(w.params.id);
+
+    // uav_summary.csv, trajectories.csv
+    std::string summary;
+    summary_header(summary);
+    for (const auto& r : flights) summary_row(summary, scen, r);
     write_file_atomic(out / "uav_summary.csv", summary);
-    if (any_traj) {
-        for (const auto& a : interference_agents(w)) scripted_rows(traj, scen, a, longest);
+    if (const std::string traj = trajectories_text(study, w, flights); !traj.empty())
         write_file_atomic(out / "trajectories.csv", traj);
-    }
 
     // metrics per algorithm and mission
     std::vector<std::vector<MissionRow>> rows(study.algorithms.size(), std::vector<MissionRow>(4));
@@ -590,6 +604,10 @@ void write_pursuit(const UavStudy& study, const World& w, const std::vector<json
 }
 
 }  // namespace
+
+std::string scenario_trajectories_csv(const UavStudy& study, const World& w, const std::vector<json>& records) {
+    return trajectories_text(study, w, sorted_flights(study, records));
+}
 
 void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<json>& records,
                        const std::filesystem::path& out) {

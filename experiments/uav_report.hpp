@@ -30,11 +30,16 @@ PursuitSetup pursuit_setup(const World& w);
 nlohmann::json pursuit_to_json(const std::string& algorithm, std::uint64_t seed, double wall_seconds,
                                const SimulationResult& r);
 
-// Writes every output of section 8 from the run-log records (any order).
 // A CSV field (RFC 4180): quoted, with doubled quotes, when it holds a comma,
 // a quote or a line break (offenders such as "cell:12,40" do); as is otherwise.
 std::string csv_field(std::string_view text);
 
+// trajectories.csv of a scenario study from its run-log records (any order):
+// the flights of the algorithms the study's `trajectories` names, and the
+// interference UAVs; empty when it names none.
+std::string scenario_trajectories_csv(const UavStudy& study, const World& w, const std::vector<nlohmann::json>& records);
+
+// Writes every output of section 8 from the run-log records (any order).
 void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<nlohmann::json>& records,
                        const std::filesystem::path& out);
 

@@ -387,8 +387,11 @@ TEST(UavFigures, GnuplotDrawsAndScriptsRegenerate) {
     const auto r = write_uav_figures(dir, out);
     EXPECT_EQ(r.message, "");
     EXPECT_EQ(r.images.size(), 14u);  // 7 figures, each PNG and SVG
-    for (const auto& img : r.images)
-        if (img.extension() == ".png") EXPECT_TRUE(fs::exists(fs::path(img).replace_extension(".svg"))) << img;
+    for (const auto& img : r.images) {
+        if (img.extension() == ".png") {
+            EXPECT_TRUE(fs::exists(fs::path(img).replace_extension(".svg"))) << img;
+        }
+    }
     const std::string png = mh::test::read_text(out / "altitude_cutaway.png");
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_NE(mh::test::read_text(out / "top_first4.svg").find("<svg"), std::string::npos);
