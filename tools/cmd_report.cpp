@@ -29,7 +29,7 @@ struct CompareArgs {
 
 void setup(CLI::App& app) {
     auto ra = std::make_shared<ReportArgs>();
-    CLI::App* report = app.add_subcommand("report", "Tables, statistics and figures of a finished study (reads DIR/report.json)");
+    CLI::App* report = app.add_subcommand("report", "Tables, statistics, figures and published comparisons of a finished study (reads DIR/report.json)");
     report->add_option("dir", ra->dir, "The study directory (holding report.json)")->required();
     report->add_option("--baseline", ra->baseline, "Algorithm label the others are tested against (default: the study's reference)");
     report->add_option("--format", ra->formats, "Table formats, comma-separated: md, csv, tex")->capture_default_str();

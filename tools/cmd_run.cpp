@@ -108,9 +108,10 @@ Study study_from_flags(const RunArgs& a) {
 
 void setup(CLI::App& app) {
     static RunArgs r;
-    auto* run = app.add_subcommand("run", "Run a study (a JSON file, or flags), resuming what is in --out already");
+    auto* run = app.add_subcommand("run", "Run a study (a JSON file, or flags), resuming what is in --out already; once complete, "
+                                          "also its report, tables, statistics, figures and published comparisons");
     run->add_option("study", r.study_file, "Study file (see docs/studies.md); omit to use flags, or --out's study.json");
-    run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json (required unless --dry-run)");
+    run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json, tables/, figures/, ... (required unless --dry-run)");
     run->add_option("--threads", r.threads, "Parallel runs (default: OpenMP's, e.g. OMP_NUM_THREADS)")->check(CLI::NonNegativeNumber);
     run->add_option("--shard", r.shard, "Run only shard K of N (K/N, 0 <= K < N): task k goes to shard k mod N");
     run->add_option("--only", r.only, "Only tasks whose \"algorithm/problem/dim\" matches: substrings or globs, comma-separated");
@@ -187,7 +188,7 @@ void setup(CLI::App& app) {
     });
 
     static MergeArgs m;
-    auto* merge = app.add_subcommand("merge", "Combine the run logs of shard directories into one report");
+    auto* merge = app.add_subcommand("merge", "Combine the run logs of shard directories (CEC or UAV studies) into one report and its outputs");
     merge->add_option("dirs", m.inputs, "Shard output directories of one study")->required();
     merge->add_option("--out", m.out, "Output directory")->required();
     merge->add_flag("--no-report", m.no_report,

@@ -31,7 +31,7 @@ void setup(CLI::App& app) {
     static UavArgs a;
     auto* uav = app.add_subcommand("uav", "UAV swarm path-planning experiments (PSCM)");
     uav->require_subcommand(1);
-    auto* run = uav->add_subcommand("run", "Run or resume a UAV study (kind uav-scenario or uav-pursuit)");
+    auto* run = uav->add_subcommand("run", "Run or resume a UAV study (kind uav-scenario or uav-pursuit): flights, outputs, figures");
     run->add_option("study", a.file, "Study file (JSON)")->required();
     run->add_option("--out", a.out, "Output directory (run log flights.jsonl and the outputs)")->required();
     run->add_option("--threads", a.threads, "Parallel flights (default: OpenMP's)")->check(CLI::NonNegativeNumber);
