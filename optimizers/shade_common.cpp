@@ -113,7 +113,7 @@ double weighted_lehmer_mean(std::span<const double> values, std::span<const doub
 
 double updated_slot_with_terminal(double old, std::span<const double> values, std::span<const double> delta,
                                   TerminalRule rule) {
-    if (rule == TerminalRule::Sticky) {
+    if (rule != TerminalRule::Reset) {  // Sticky, and Averaged before its averaging
         if (old == kTerminal) return kTerminal;
         if (*std::max_element(values.begin(), values.end()) == 0) return kTerminal;
         return weighted_lehmer_mean(values, delta);
@@ -125,10 +125,15 @@ double updated_slot_with_terminal(double old, std::span<const double> values, st
 int SuccessMemory::update(std::span<const double> s_f, std::span<const double> s_cr, std::span<const double> delta) {
     if (s_f.empty()) return -1;
     const auto k = static_cast<std::size_t>(k_);
+    const double old_f = mf_[k], old_cr = mcr_[k];
     mf_[k] = weighted_lehmer_mean(s_f, delta);
-    mcr_[k] = updated_slot_with_terminal(mcr_[k], s_cr, delta, rule_);
+    mcr_[k] = updated_slot_with_terminal(old_cr, s_cr, delta, rule_);
+    if (rules_.average_with_old) {
+        mf_[k] = (mf_[k] + old_f) / 2;
+        if (rule_ == TerminalRule::Averaged || mcr_[k] != kTerminal) mcr_[k] = (mcr_[k] + old_cr) / 2;
+    }
     const int written = k_;
-    k_ = (k_ + 1) % size();
+    k_ = (k_ + 1) % (size() - rules_.fixed_tail);
     return written;
 }
 
@@ -154,6 +159,17 @@ void Archive::append_unique(std::span<const double> x) {
     if (size_ >= storage_rows()) throw std::logic_error("shade::Archive: storage too small for append_unique");
     std::copy(x.begin(), x.end(), rows_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(size_) * d));
     ++size_;
+}
+
+void Archive::shrink_remove_random(Rng& rng, int a_max) {
+    capacity_ = std::clamp(a_max, 0, storage_rows());
+    const auto d = static_cast<std::size_t>(dim_);
+    while (size_ > capacity_) {
+        const std::size_t a = rng.below(static_cast<std::size_t>(size_));
+        std::memmove(rows_.data() + a * d, rows_.data() + (a + 1) * d,
+                     (static_cast<std::size_t>(size_) - a - 1) * d * sizeof(double));
+        --size_;
+    }
 }
 
 void Archive::shrink_truncate(int a_max) {

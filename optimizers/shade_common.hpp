@@ -118,8 +118,16 @@ inline double sample_cauchy_unit(Rng& rng, double m, double scale = 0.1) {
 double weighted_lehmer_mean(std::span<const double> values, std::span<const double> delta);
 
 enum class TerminalRule {
-    Reset,   // L §6.4 (C++ 1.0): ⊥ iff Sum w CR == 0; a ⊥ slot is overwritten at its next turn
-    Sticky,  // E/S §6.4 (and the L-SHADE paper, L §7 D3): ⊥ if max(S) == 0 or the slot is ⊥
+    Reset,     // L §6.4 (C++ 1.0): ⊥ iff Sum w CR == 0; a ⊥ slot is overwritten at its next turn
+    Sticky,    // E/S §6.4 (and the L-SHADE paper, L §7 D3): ⊥ if max(S) == 0 or the slot is ⊥
+    Averaged,  // EA4eig's jSO (EA4eig.md §6.4): ⊥ as Sticky, then averaged with the old value like
+               // any other value, so only a slot holding exactly ⊥ stays ⊥
+};
+
+// How a memory is written beyond the plain rule (defaults: L-SHADE's).
+struct MemoryRules {
+    int fixed_tail = 0;             // jSO: the last slots are never written (k wraps at H - fixed_tail)
+    bool average_with_old = false;  // jSO: M <- (new + old) / 2 (a ⊥ of the Sticky rule is stored as is)
 };
 
 // The new value of a memory slot with a terminal value (CR, freq).
@@ -129,8 +137,15 @@ double updated_slot_with_terminal(double old, std::span<const double> values, st
 // M_F and M_CR with their write position k (L §4 step 4, §6.4).
 class SuccessMemory {
 public:
-    SuccessMemory(int h, double mf0, double mcr0, TerminalRule rule)
-        : mf_(static_cast<std::size_t>(h), mf0), mcr_(static_cast<std::size_t>(h), mcr0), rule_(rule) {}
+    SuccessMemory(int h, double mf0, double mcr0, TerminalRule rule, MemoryRules rules = {})
+        : mf_(static_cast<std::size_t>(h), mf0), mcr_(static_cast<std::size_t>(h), mcr0), rule_(rule),
+          rules_(rules) {}
+
+    // Sets one slot (jSO's fixed last slot 0.9 / 0.9).
+    void set_slot(int r, double mf, double mcr) {
+        mf_[static_cast<std::size_t>(r)] = mf;
+        mcr_[static_cast<std::size_t>(r)] = mcr;
+    }
 
     int size() const { return static_cast<int>(mf_.size()); }
     double mf(int r) const { return mf_[static_cast<std::size_t>(r)]; }
@@ -149,6 +164,7 @@ public:
 private:
     std::vector<double> mf_, mcr_;
     TerminalRule rule_;
+    MemoryRules rules_;
     int k_ = 0;
 };
 
@@ -278,6 +294,9 @@ public:
     void insert_lshade(Rng& rng, std::span<const double> x);
     void append_unique(std::span<const double> x);
     void shrink_truncate(int a_max);
+    // EA4eig's jSO (EA4eig.md §5.6 step 3): while more than A_max rows, remove
+    // row below(size); the others keep their order.
+    void shrink_remove_random(Rng& rng, int a_max);
     void shrink_random(Rng& rng, int a_max);
 
 private:
