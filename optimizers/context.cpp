@@ -75,6 +75,25 @@ EvalContext::EvalContext(const Problem& problem, std::uint64_t seed, Options opt
 
 double EvalContext::best_error() const noexcept { return best_value_ - optimum_; }
 
+bool EvalContext::in_box(const double* x) const noexcept {
+    const auto lo = problem_.lower(), hi = problem_.upper();
+    for (std::size_t j = 0; j < lo.size(); ++j)
+        if (!(x[j] >= lo[j] && x[j] <= hi[j])) return false;
+    return true;
+}
+
+bool EvalContext::best_point_in_box() const noexcept { return best_index_ > 0 && in_box(best_point_.data()); }
+
+void EvalContext::track_in_box(std::span<const double> xs, std::span<const double> out, std::size_t i,
+                               std::size_t end) {
+    const auto d = static_cast<std::size_t>(dim());
+    for (std::size_t j = i; j < end; ++j)
+        if (out[j] < best_in_box_value_ && in_box(xs.data() + j * d)) {
+            best_in_box_value_ = out[j];
+            best_in_box_index_ = used_ + static_cast<long long>(j - i) + 1;
+        }
+}
+
 inline void EvalContext::record(std::span<const double> x, double f) {
     ++used_;
     if (f < best_value_) {
@@ -82,6 +101,10 @@ inline void EvalContext::record(std::span<const double> x, double f) {
         best_index_ = used_;
         best_point_.assign(x.begin(), x.end());
         if (options_.record_improvements) improvements_.push_back({used_, f - optimum_});
+    }
+    if (f < best_in_box_value_ && in_box(x.data())) {
+        best_in_box_value_ = f;
+        best_in_box_index_ = used_;
     }
     const auto& cps = options_.checkpoints;
     if (next_checkpoint_ < cps.size() && cps[next_checkpoint_] == used_) {
@@ -124,7 +147,8 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
                     at_checkpoint = true;
                 }
             }
-            const double m = segment_min(out.data() + i, end - i, best_value_);
+            const double m = segment_min(out.data() + i, end - i, std::numeric_limits<double>::infinity());
+            if (m < best_in_box_value_) track_in_box(xs, out, i, end);  // before used_ moves
             if (m < best_value_) {
                 std::size_t j = i;
                 while (!(out[j] == m)) ++j;  // the earliest point with the minimum value

@@ -18,6 +18,14 @@
 //
 // A NaN value never becomes the best. Observers see every evaluation in
 // order; with none attached they cost one branch per batch.
+//
+// Points outside the box [lower, upper] are evaluated like any other (some
+// optimizers' specs evaluate them); the best overall may then lie outside.
+// Beside it the context keeps the best value found inside the box (the
+// earliest on ties, bounds included): a comparison per evaluation, and a box
+// test only for the points that beat the in-box best, so nothing is
+// allocated and an all-inside run pays one extra comparison per batch
+// segment.
 #pragma once
 
 #include <cstdint>
@@ -85,6 +93,14 @@ public:
     std::span<const double> best_point() const noexcept { return best_point_; }
     long long best_index() const noexcept { return best_index_; }  // 1-based, 0 before any
     double best_error() const noexcept;
+    // Whether best_point() lies in the box (false before any evaluation).
+    bool best_point_in_box() const noexcept;
+    // The best value among the evaluated points inside the box, its 1-based
+    // evaluation index and its error (+inf and 0 while there is none). Equal
+    // to best_value() / best_index() whenever best_point_in_box().
+    double best_in_box_value() const noexcept { return best_in_box_value_; }
+    long long best_in_box_index() const noexcept { return best_in_box_index_; }
+    double best_in_box_error() const noexcept { return best_in_box_value_ - optimum_; }
 
     // The convergence trace at the checkpoints reached so far. finish() adds
     // the checkpoints beyond used() with the final best (the best-so-far after
@@ -97,6 +113,9 @@ public:
 
 private:
     void record(std::span<const double> x, double f);
+    bool in_box(const double* x) const noexcept;
+    // The in-box best over points [i, end) of a batch whose minimum is below it.
+    void track_in_box(std::span<const double> xs, std::span<const double> out, std::size_t i, std::size_t end);
 
     const Problem& problem_;
     Rng rng_;
@@ -106,6 +125,8 @@ private:
     double best_value_ = std::numeric_limits<double>::infinity();
     long long best_index_ = 0;
     std::vector<double> best_point_;
+    double best_in_box_value_ = std::numeric_limits<double>::infinity();
+    long long best_in_box_index_ = 0;
     std::size_t next_checkpoint_ = 0;
     std::vector<TracePoint> trace_;
     std::vector<TracePoint> improvements_;

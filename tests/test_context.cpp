@@ -126,4 +126,67 @@ TEST(Context, ObserversSeeEveryEvaluationInOrder) {
     EXPECT_EQ(counter.seen, (std::vector<long long>{1, 2, 3, 4}));
 }
 
+// The in-box best beside the best overall. ShiftedSphere(1, -1, 1): f = (x - s)^2
+// with s = 0.37 - 0.6 = -0.23 inside [-1, 1].
+TEST(Context, TracksTheBestInsideTheBoxBesideTheBestOverall) {
+    mh::test::ShiftedSphere p(1, -1, 1);
+    const double s = p.shift()[0];
+    struct Nop final : mh::EvalObserver {
+        void on_evaluation(long long, std::span<const double>, double) override {}
+    } nop;
+    const std::vector<double> xs{0.9, 1.0, 1.5, -0.2, s, -1.3, -1.0};
+    for (int mode = 0; mode < 3; ++mode) {  // batch, batch with observer (per-point path), singles
+        auto ctx = make(p, 100);
+        EXPECT_EQ(ctx.best_in_box_value(), std::numeric_limits<double>::infinity());
+        EXPECT_EQ(ctx.best_in_box_index(), 0);
+        EXPECT_FALSE(ctx.best_point_in_box());
+        if (mode == 1) ctx.add_observer(&nop);
+        std::vector<double> f(3);
+        auto eval = [&](std::size_t from, std::size_t n) {
+            if (mode == 2) {
+                for (std::size_t k = from; k < from + n; ++k) ctx.evaluate(std::span(xs).subspan(k, 1));
+            } else {
+                ctx.evaluate_batch(std::span(xs).subspan(from, n), std::span(f).first(n));
+            }
+        };
+        eval(0, 3);  // 0.9 (in, the best), 1.0 (on the bound), 1.5 (outside)
+        EXPECT_EQ(ctx.best_index(), 1);
+        EXPECT_EQ(ctx.best_in_box_index(), 1);
+        EXPECT_TRUE(ctx.best_point_in_box());
+        EXPECT_EQ(ctx.best_in_box_value(), ctx.best_value());
+        eval(3, 2);  // -0.2 (in), s (in, the optimum)
+        EXPECT_EQ(ctx.best_index(), 5);
+        EXPECT_EQ(ctx.best_in_box_index(), 5);
+        EXPECT_EQ(ctx.best_in_box_error(), 0.0);
+        eval(5, 2);  // -1.3 (outside), -1 (on the bound): both worse
+        EXPECT_EQ(ctx.best_in_box_index(), 5);
+        EXPECT_TRUE(ctx.best_point_in_box());
+    }
+    // A best overall outside the box: f = x^2 on [0.5, 1].
+    struct Narrow final : mh::Problem {
+        Narrow() : mh::Problem("test:narrow", {0.5}, {1.0}, 0.0) {}
+        double evaluate(std::span<const double> x) const override { return x[0] * x[0]; }
+        void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
+            for (std::size_t i = 0; i < out.size(); ++i) out[i] = xs[i] * xs[i];
+        }
+    } narrow;
+    for (int mode = 0; mode < 3; ++mode) {
+        auto ctx = make(narrow, 100);
+        if (mode == 1) ctx.add_observer(&nop);
+        const std::vector<double> ys{0.9, 0.2, 0.7, 0.1, 0.5, -0.5, 3.0};
+        std::vector<double> f(ys.size());
+        if (mode == 2) {
+            for (std::size_t k = 0; k < ys.size(); ++k) ctx.evaluate(std::span(ys).subspan(k, 1));
+        } else {
+            ctx.evaluate_batch(ys, f);
+        }
+        EXPECT_EQ(ctx.best_value(), 0.1 * 0.1);
+        EXPECT_EQ(ctx.best_index(), 4);
+        EXPECT_FALSE(ctx.best_point_in_box());
+        EXPECT_EQ(ctx.best_in_box_value(), 0.25);  // x = 0.5 on the bound; -0.5 ties it outside, later
+        EXPECT_EQ(ctx.best_in_box_index(), 5);
+        EXPECT_EQ(ctx.best_in_box_error(), 0.25);
+    }
+}
+
 }  // namespace
