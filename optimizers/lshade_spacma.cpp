@@ -119,9 +119,9 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
 
     // §4.4: CMA-ES state (B2: m0 ~ U[0,1)^D and sigma0 = 0.5, not scaled to the box).
     spacma::CmaConstants cma = spacma::CmaConstants::initial(dim, n_init);
-    Eigen::VectorXd mean(dim), mean_old(dim), step(dim), ps = Eigen::VectorXd::Zero(dim),
-        pc = Eigen::VectorXd::Zero(dim), tmp(dim), z(dim);
-    double sigma = sigma0_;
+    Eigen::VectorXd mean(dim), mean_old(dim), tmp(dim), z(dim);
+    cmaes::Paths paths(dim, sigma0_);  // p_sigma = p_c = 0, C = I
+    double& sigma = paths.sigma;
     if (cma_init_ == "box") {
         double width = 0;
         for (std::size_t j = 0; j < d; ++j) {
@@ -132,7 +132,6 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
     } else {
         for (Index j = 0; j < dim; ++j) mean(j) = rng.uniform();
     }
-    Eigen::MatrixXd cov = Eigen::MatrixXd::Identity(dim, dim);
     spacma::CmaDecomposition decomp(dim);  // B = I, d = 1, C^{-1/2} = I
     Eigen::MatrixXd ysel(dim, n_init / 2 + 1), ywsel(dim, n_init / 2 + 1);
     long long eigeneval = 0;
@@ -236,22 +235,13 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
                 ysel.col(k) = (xk - mean_old) / sigma;                                             // 14.6
                 ywsel.col(k) = cma.weights[static_cast<std::size_t>(k)] * ysel.col(k);
             }
-            step = (mean - mean_old) / sigma;
-            tmp.noalias() = decomp.invsqrt * step;
-            ps = (1 - cma.cs) * ps + std::sqrt(cma.cs * (2 - cma.cs) * cma.mueff) * tmp;          // 14.3
-            const double hs_ratio = ps.squaredNorm() / (1 - std::pow(1 - cma.cs, 2.0 * static_cast<double>(nfes) / n)) / dim;
-            const double hsig = hs_ratio < 2 + 4.0 / (dim + 1) ? 1.0 : 0.0;                       // 14.4
-            pc = (1 - cma.cc) * pc + hsig * std::sqrt(cma.cc * (2 - cma.cc) * cma.mueff) * step;  // 14.5
-            // 14.7: C = (1 - c1 - cmu) C + c1 (pc pc^T + (1 - hsig) cc (2 - cc) C) + cmu sum w Y Y^T.
-            cov *= 1 - cma.c1 - cma.cmu + cma.c1 * (1 - hsig) * cma.cc * (2 - cma.cc);
-            cov.noalias() += cma.c1 * pc * pc.transpose();
-            cov.noalias() += cma.cmu * ywsel.leftCols(mu) * ysel.leftCols(mu).transpose();
-            sigma *= std::exp((cma.cs / cma.damps) * (ps.norm() / cma.chin - 1));                  // 14.8
+            // 14.3-14.8: paths, h_sigma, C and sigma (the shared CMA-ES core).
+            paths.update(cma, cma.mueff, mean_old, mean, ysel.leftCols(mu), ywsel.leftCols(mu), decomp.invsqrt, nfes, n);
             if (sigma_guard_ && !(std::isfinite(sigma) && sigma > 0)) hybrid = false;              // 6.5 item 3
             // 14.9: eigen-decomposition when nfes - eigeneval > N_g / (c1 + cmu) / D / 10.
             if (hybrid && static_cast<double>(nfes - eigeneval) > n / (cma.c1 + cma.cmu) / dim / 10) {
                 eigeneval = nfes;
-                if (decomp.update(cov)) ++decompositions;
+                if (decomp.update(paths.cov)) ++decompositions;
                 else hybrid = false;  // 6.5 items 1-2: non-finite C or lambda_min <= 0
             }
         }

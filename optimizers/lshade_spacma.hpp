@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "optimizers/cmaes_core.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/shade_common.hpp"
 
@@ -18,42 +19,25 @@ namespace mh {
 namespace spacma {
 
 // §3, CMA-ES part. The learning rates are computed once from N_init
-// (mu_eff0) and frozen (B3); mu, the weights and mu_eff follow N_g.
-struct CmaConstants {
+// (mu_eff0) and frozen (B3); mu, the weights and mu_eff follow N_g. The
+// formulas are the shared CMA-ES core's (cmaes_core.hpp).
+struct CmaConstants : cmaes::Rates {
     int mu = 0;
     std::vector<double> weights;  // w_i, i = 1..mu, normalised (sum 1)
     double mueff = 0;
-    double cc = 0, cs = 0, c1 = 0, cmu = 0, damps = 0, chin = 0;
 
     // mu = floor(n/2), w'_i = ln(n/2 + 1/2) - ln(i) (unfloored n/2), w = w'/sum w',
     // mu_eff = (sum w)^2 / sum w^2.
     void set_population(int n) {
-        mu = n / 2;
-        weights.resize(static_cast<std::size_t>(mu));
-        double sum = 0;
-        for (int i = 1; i <= mu; ++i) {
-            const double w = std::log(n / 2.0 + 0.5) - std::log(static_cast<double>(i));
-            weights[static_cast<std::size_t>(i - 1)] = w;
-            sum += w;
-        }
-        double sum2 = 0;
-        for (double& w : weights) {
-            w /= sum;
-            sum2 += w * w;
-        }
-        mueff = 1.0 / sum2;  // (sum w)^2 = 1
+        cmaes::Weights w;
+        w.set(n / 2.0);
+        mu = w.mu;
+        weights = std::move(w.w);
+        mueff = w.mueff;
     }
 
     // c_c, c_sigma, c_1, c_mu, d_sigma from the current mu_eff, and chi_N.
-    void set_rates(int dim) {
-        const double d = dim, me = mueff;
-        cc = (4 + me / d) / (d + 4 + 2 * me / d);
-        cs = (me + 2) / (d + me + 5);
-        c1 = 2 / ((d + 1.3) * (d + 1.3) + me);
-        cmu = std::min(1 - c1, 2 * (me - 2 + 1 / me) / ((d + 2) * (d + 2) + me));
-        damps = 1 + 2 * std::max(0.0, std::sqrt((me - 1) / (d + 1)) - 1) + cs;
-        chin = std::sqrt(d) * (1 - 1 / (4 * d) + 1 / (21 * d * d));
-    }
+    void set_rates(int dim) { static_cast<cmaes::Rates&>(*this) = cmaes::Rates::from(dim, mueff); }
 
     static CmaConstants initial(int dim, int n_init) {
         CmaConstants c;
@@ -79,35 +63,9 @@ inline double fcp_update(double old, double omega1, double omega2, FcpRule rule,
     return (1 - rate) * old + rate * std::clamp(ratio, lo, hi);
 }
 
-// The eigen-decomposition of the CMA-ES covariance (§5 step 14.9, §6.5):
-// C = B diag(lambda) B^T, d = sqrt(lambda), sampling matrix B diag(d) and
-// C^{-1/2} = B diag(1/d) B^T. Storage is sized once; starts at C = I.
-struct CmaDecomposition {
-    Eigen::MatrixXd basis, bd, invsqrt, work;
-    Eigen::VectorXd d;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
-
-    explicit CmaDecomposition(int dim)
-        : basis(Eigen::MatrixXd::Identity(dim, dim)), bd(basis), invsqrt(basis), work(dim, dim),
-          d(Eigen::VectorXd::Ones(dim)), eig(dim) {}
-
-    // Symmetrises C (upper triangle copied to the lower one) and decomposes it.
-    // Returns false, leaving B, d and C^{-1/2} as they were, if C has a
-    // non-finite entry (6.5 item 1) or an eigenvalue <= 0 (6.5 item 2): the
-    // caller then switches the hybridisation off.
-    bool update(Eigen::MatrixXd& cov) {
-        cov.triangularView<Eigen::StrictlyLower>() = cov.transpose();
-        if (!cov.allFinite()) return false;
-        eig.compute(cov);
-        if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite() || !(eig.eigenvalues()(0) > 0)) return false;
-        basis = eig.eigenvectors();
-        d = eig.eigenvalues().cwiseSqrt();
-        bd.noalias() = basis * d.asDiagonal();
-        work.noalias() = basis * d.cwiseInverse().asDiagonal();
-        invsqrt.noalias() = work * basis.transpose();
-        return true;
-    }
-};
+// The eigen-decomposition of the CMA-ES covariance (§5 step 14.9, §6.5): the
+// shared core's, whose update() refuses a non-finite C or lambda_min <= 0.
+using CmaDecomposition = cmaes::Decomposition;
 
 }  // namespace spacma
 
