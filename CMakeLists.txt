@@ -64,24 +64,37 @@ add_custom_target(mh_git_commit
   BYPRODUCTS ${MHBENCH_GENERATED_DIR}/git_commit.hpp
   COMMENT "Reading the git commit" VERBATIM)
 
-# Each folder is an OBJECT library. Optimizers (and problem suites) register
-# themselves through static initialisers, so their object files must be linked
-# whole into every program: mh_link_all() links every folder's objects directly.
-function(mh_link_all target)
-  target_link_libraries(${target} PRIVATE mh_experiments mh_planning mh_cec2022 mh_optimizers mh_options)
-endfunction()
-
-# Every folder globs its own sources, so adding an optimizer is one new file.
-function(mh_object_library name)
+# Each folder (and each room of experiments/) is an OBJECT library whose
+# target_link_libraries name the folders it uses: the arrows of
+# docs/architecture.md. Their objects make up one library, `mhbench`
+# (libmhbench.so; static with -DMHBENCH_SHARED=OFF), that every program links.
+option(MHBENCH_SHARED "Build libmhbench as a shared library (OFF: static, linked whole)" ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ${MHBENCH_SHARED})
+# A program need not be relinked when only the shared library's code changed.
+set(CMAKE_LINK_DEPENDS_NO_SHARED ON)
+set(MH_ROOMS "" CACHE INTERNAL "")
+function(mh_room name)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(${name} OBJECT ${_srcs})
   target_link_libraries(${name} PUBLIC mh_options)
+  if(MHBENCH_SHARED)
+    # Calls inside the library bind locally, so they inline and cost what
+    # they cost in a static build.
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+  endif()
+  set(MH_ROOMS ${MH_ROOMS} ${name} CACHE INTERNAL "")
+endfunction()
+
+# Programs of this tree (the command, tests, benchmarks) link the library.
+function(mh_link_all target)
+  target_link_libraries(${target} PRIVATE mhbench::mhbench mh_options)
 endfunction()
 
 add_subdirectory(optimizers)
 add_subdirectory(cec2022)
 add_subdirectory(planning)
 add_subdirectory(experiments)
+include(cmake/library.cmake)
 add_subdirectory(tools)
 if(MHBENCH_BUILD_TESTS)
   enable_testing()

@@ -3,8 +3,8 @@
 //   build/benchmarks/bench_pscm --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
-#include "experiments/uav_experiment.hpp"
-#include "experiments/uav_report.hpp"
+#include "experiments/uav/uav_experiment.hpp"
+#include "experiments/uav/uav_report.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "optimizers/optimizer.hpp"
 #include "planning/snapshot.hpp"
 #include "planning/streams.hpp"

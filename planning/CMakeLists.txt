@@ -1,4 +1,4 @@
-mh_object_library(mh_planning)
+mh_room(mh_planning)
 target_link_libraries(mh_planning PUBLIC mh_optimizers Eigen3::Eigen fmt::fmt)
 # The evaluator's per-ball loops select between precomputed values; without
 # -fno-trapping-math GCC will not if-convert (and so not vectorise) them. The

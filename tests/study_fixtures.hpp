@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "optimizers/optimizer.hpp"
 #include "tests/support/test_problems.hpp"
 

@@ -16,7 +16,7 @@
 #include <fmt/format.h>
 
 #include "cec2022/cec2022.hpp"
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "optimizers/rng.hpp"
 #include "tests/support/cec2022_test_data.hpp"
 

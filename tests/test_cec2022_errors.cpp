@@ -12,8 +12,8 @@
 #include <sys/wait.h>
 
 #include "cec2022/cec2022.hpp"
-#include "experiments/point_io.hpp"
-#include "experiments/problems.hpp"
+#include "experiments/io/point_io.hpp"
+#include "experiments/suites/problems.hpp"
 #include "tests/support/cec2022_test_data.hpp"
 #include "tests/support/test_problems.hpp"
 

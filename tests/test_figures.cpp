@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "experiments/figures.hpp"
-#include "experiments/report_reader.hpp"
-#include "experiments/subprocess.hpp"
+#include "experiments/analysis/figures.hpp"
+#include "experiments/analysis/report_reader.hpp"
+#include "experiments/io/subprocess.hpp"
 #include "tests/support/report_fixture.hpp"
 
 namespace mh::analysis {

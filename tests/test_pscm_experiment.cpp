@@ -16,8 +16,8 @@
 
 #include <fmt/format.h>
 
-#include "experiments/uav_experiment.hpp"
-#include "experiments/uav_report.hpp"
+#include "experiments/uav/uav_experiment.hpp"
+#include "experiments/uav/uav_report.hpp"
 #include "optimizers/rng.hpp"
 #include "tests/support/test_problems.hpp"
 
@@ -256,7 +256,7 @@ TEST(UavExperiment, CostOverridesReachThePlannerAndTheManifest) {
 
 TEST(UavExperiment, ReadsTheStudyBackFromItsDirectory) {
     for (const char* f : {"uav_scenario2.json", "uav_pursuit.json"}) {
-        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
+        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "studies" / f);
         const fs::path d = temp_dir("read-back");
         fs::create_directories(d);
         std::ofstream(d / "uav_study.json") << s.document.dump(2);
@@ -371,12 +371,12 @@ TEST(UavExperiment, CommittedStudyFilesParse) {
     for (const char* f : {"uav_scenario1.json", "uav_scenario2.json", "uav_pursuit.json", "uav_smoke.json",
                           "uav_scenario1_rc.json", "uav_scenario2_rc.json", "uav_scenario2_disc.json",
                           "uav_scenario1_alpha.json"}) {
-        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / f);
+        const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "studies" / f);
         EXPECT_FALSE(s.algorithms.empty()) << f;
     }
     // what `mhbench run FILE` dispatches on
-    EXPECT_TRUE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "uav_pursuit.json"));
-    EXPECT_FALSE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "no_such_file.json"));
+    EXPECT_TRUE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "studies" / "uav_pursuit.json"));
+    EXPECT_FALSE(is_uav_study_file(fs::path(mh::test::source_dir()) / "experiments" / "studies" / "no_such_file.json"));
     const fs::path other = temp_dir("other") += ".json";
     {
         std::ofstream out(other);
@@ -384,7 +384,7 @@ TEST(UavExperiment, CommittedStudyFilesParse) {
     }
     EXPECT_FALSE(is_uav_study_file(other));
     fs::remove(other);
-    const UavStudy s1 = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "uav_scenario1.json");
+    const UavStudy s1 = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "studies" / "uav_scenario1.json");
     EXPECT_EQ(s1.algorithms.size(), 8u);
     EXPECT_EQ(s1.uavs_per_mission, 30);
 }

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "experiments/uav_experiment.hpp"
-#include "experiments/uav_report.hpp"
+#include "experiments/uav/uav_experiment.hpp"
+#include "experiments/uav/uav_report.hpp"
 
 namespace mh::uav {
 namespace {

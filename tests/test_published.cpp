@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/published.hpp"
-#include "experiments/published_table.hpp"
-#include "experiments/report_outputs.hpp"
-#include "experiments/report_reader.hpp"
+#include "experiments/analysis/published.hpp"
+#include "experiments/analysis/published_table.hpp"
+#include "experiments/analysis/report_outputs.hpp"
+#include "experiments/analysis/report_reader.hpp"
 #include "tests/support/report_fixture.hpp"
 #include "tests/support/test_problems.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/report_reader.hpp"
+#include "experiments/analysis/report_reader.hpp"
 #include "tests/support/report_fixture.hpp"
 
 namespace mh::analysis {

@@ -15,10 +15,10 @@
 #include <sstream>
 #include <string>
 
-#include "experiments/report_writer.hpp"
-#include "experiments/report_outputs.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/seeding.hpp"
+#include "experiments/harness/report_writer.hpp"
+#include "experiments/analysis/report_outputs.hpp"
+#include "experiments/harness/runner.hpp"
+#include "experiments/study/seeding.hpp"
 #include "tests/study_fixtures.hpp"
 #include "tests/support/test_problems.hpp"
 
@@ -481,7 +481,7 @@ TEST(Binary, BadInputFailsBeforeAnythingRuns) {
     EXPECT_NE(o.text.find("problem 'rosenbrock' (basic:rosenbrock) at D = 1"), std::string::npos) << o.text;
     EXPECT_FALSE(fs::exists(out));
     // --dry-run: task k goes to shard k mod 2; 7 groups of 5 runs, odd k of those matching "sphere"
-    o = shell(kBinary + " run " + mh::test::source_dir() + "/experiments/smoke_basic.json --dry-run --shard 1/2 --only sphere");
+    o = shell(kBinary + " run " + mh::test::source_dir() + "/experiments/studies/smoke_basic.json --dry-run --shard 1/2 --only sphere");
     EXPECT_EQ(o.code, 0) << o.text;
     EXPECT_NE(o.text.find("RS/sphere/2  2 runs\nRS/sphere/10  3 runs\nRS/sphere-narrow/10  2 runs\n"
                           "smoke_basic: study valid; 7 of 35 tasks selected"), std::string::npos) << o.text;

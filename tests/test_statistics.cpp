@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "experiments/statistics.hpp"
+#include "experiments/analysis/statistics.hpp"
 
 namespace mh::stats {
 namespace {

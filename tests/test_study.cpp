@@ -8,12 +8,12 @@
 #include <set>
 #include <string>
 
-#include "experiments/report_writer.hpp"
-#include "experiments/runlog.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/seeding.hpp"
-#include "experiments/study.hpp"
-#include "experiments/uav_experiment.hpp"
+#include "experiments/harness/report_writer.hpp"
+#include "experiments/harness/runlog.hpp"
+#include "experiments/harness/runner.hpp"
+#include "experiments/study/seeding.hpp"
+#include "experiments/study/study.hpp"
+#include "experiments/uav/uav_experiment.hpp"
 #include "tests/study_fixtures.hpp"
 #include "tests/support/test_problems.hpp"
 

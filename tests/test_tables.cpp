@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/report_outputs.hpp"
-#include "experiments/report_reader.hpp"
-#include "experiments/study_statistics.hpp"
-#include "experiments/tables.hpp"
+#include "experiments/analysis/report_outputs.hpp"
+#include "experiments/analysis/report_reader.hpp"
+#include "experiments/analysis/study_statistics.hpp"
+#include "experiments/analysis/tables.hpp"
 #include "tests/support/report_fixture.hpp"
 
 namespace mh::analysis {

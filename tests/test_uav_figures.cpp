@@ -1,4 +1,4 @@
-// UAV figures (experiments/uav_figures.hpp): on tiny synthetic output
+// UAV figures (experiments/uav/uav_figures.hpp): on tiny synthetic output
 // directories, the expected files, the values in the .dat files (s_k, mission
 // colours, the terrain under a path, pursuit markers, the mean paths of
 // mean_paths.csv), errors naming file, line and field, and gnuplot rendering
@@ -11,9 +11,9 @@
 
 #include <fmt/format.h>
 
-#include "experiments/figures.hpp"
-#include "experiments/subprocess.hpp"
-#include "experiments/uav_figures.hpp"
+#include "experiments/analysis/figures.hpp"
+#include "experiments/io/subprocess.hpp"
+#include "experiments/uav/uav_figures.hpp"
 #include "planning/terrain_io.hpp"
 #include "tests/support/report_fixture.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "optimizers/optimizer.hpp"
 #include "planning/cost.hpp"
 #include "planning/snapshot.hpp"

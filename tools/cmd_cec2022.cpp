@@ -16,8 +16,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiments/point_io.hpp"
-#include "experiments/problems.hpp"
+#include "experiments/io/point_io.hpp"
+#include "experiments/suites/problems.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

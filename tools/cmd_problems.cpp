@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

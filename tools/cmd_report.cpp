@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "experiments/published.hpp"
-#include "experiments/report_outputs.hpp"
+#include "experiments/analysis/published.hpp"
+#include "experiments/analysis/report_outputs.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

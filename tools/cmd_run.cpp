@@ -1,4 +1,4 @@
-// `mhbench run` and `mhbench merge`: thin wrappers over experiments/runner.hpp.
+// `mhbench run` and `mhbench merge`: thin wrappers over experiments/harness/runner.hpp.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -9,10 +9,10 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include "experiments/report_outputs.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/study.hpp"
-#include "experiments/uav_experiment.hpp"
+#include "experiments/analysis/report_outputs.hpp"
+#include "experiments/harness/runner.hpp"
+#include "experiments/study/study.hpp"
+#include "experiments/uav/uav_experiment.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -138,7 +138,7 @@ void setup(CLI::App& app) {
         const bool flags = !r.algorithms.empty() || !r.problems.empty();
         if (flags && !r.study_file.empty())
             throw std::invalid_argument("give either a study file or --algorithms/--problems, not both");
-        // UAV studies ("kind": "uav-scenario" / "uav-pursuit"): experiments/uav_experiment.hpp
+        // UAV studies ("kind": "uav-scenario" / "uav-pursuit"): experiments/uav/uav_experiment.hpp
         if (!r.study_file.empty() && mh::uav::is_uav_study_file(r.study_file)) {
             if (!r.only.empty()) throw std::invalid_argument("--only is not available for UAV studies (use --shard K/N)");
             const Shard shard = r.shard.empty() ? Shard{} : parse_shard(r.shard);

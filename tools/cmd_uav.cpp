@@ -1,15 +1,15 @@
 // `mhbench uav run FILE --out DIR [--threads N]`: the UAV experiments
-// (experiments/uav_experiment.hpp; docs/uav-planner.md).
-// `mhbench uav figures DIR [--out FIGDIR]`: their figures (experiments/uav_figures.hpp).
+// (experiments/uav/uav_experiment.hpp; docs/uav-planner.md).
+// `mhbench uav figures DIR [--out FIGDIR]`: their figures (experiments/uav/uav_figures.hpp).
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
 
-#include "experiments/runner.hpp"
-#include "experiments/uav_experiment.hpp"
-#include "experiments/uav_figures.hpp"
+#include "experiments/harness/runner.hpp"
+#include "experiments/uav/uav_experiment.hpp"
+#include "experiments/uav/uav_figures.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
