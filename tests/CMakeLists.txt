@@ -17,3 +17,14 @@ foreach(_t ${_tests})
   target_link_libraries(${_name} PRIVATE mh_test_support GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
+
+# The scale-out recipes of docs/scaling-out.md, run from the doc's own text: a
+# job array on a private Slurm (as root) and the GNU parallel line; each exits
+# 77 (skipped, saying why) where it cannot run. Not in the sanitizer build:
+# they test the recipes, not the code, and CI would run them twice.
+if(NOT MHBENCH_SANITIZE)
+  foreach(_s slurm_array parallel_line)
+    add_test(NAME scale_out.${_s} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale_out/${_s}.sh $<TARGET_FILE:mhbench>)
+    set_tests_properties(scale_out.${_s} PROPERTIES LABELS scale-out SKIP_RETURN_CODE 77 TIMEOUT 120)
+  endforeach()
+endif()
