@@ -44,6 +44,46 @@ write_study() {
 EOF
 }
 
+# block_study FILE: the study file a block names (its line S=FILE), or fail.
+block_study() {
+  local s
+  s=$(sed -n 's/^S=\([^ ]*\).*/\1/p' "$1")
+  [ -n "$s" ] || fail "$(basename "$1") of $doc names no study (a line S=FILE)"
+  printf '%s\n' "$s"
+}
+
+# block_merged FILE: the directory the block's `mhbench merge` writes, or fail.
+block_merged() {
+  local d
+  d=$(sed -n 's/.*mhbench merge .* --out \([^ ]*\).*/\1/p' "$1" | head -n 1)
+  [ -n "$d" ] || fail "$(basename "$1") of $doc has no 'mhbench merge ... --out DIR'"
+  printf '%s\n' "$d"
+}
+
+# write_uav_study FILE: a UAV scenario study of seconds: 4 flights (one test
+# UAV per mission of scenario 1), one algorithm, every trajectory drawn.
+write_uav_study() {
+  mkdir -p "$(dirname "$1")"
+  cat >"$1" <<'EOF'
+{"kind": "uav-scenario", "name": "scale-out-uav", "scenario": "scenario1", "algorithms": ["EO"],
+ "uavs_per_mission": 1, "trajectories": "all"}
+EOF
+}
+
+# same_uav_outputs A B: UAV output directories A and B hold the same flights
+# (in any order, timing aside) and byte-identical outputs and figures.
+same_uav_outputs() {
+  local f norm='del(.wall_seconds)'
+  [ "$(wc -l <"$1/flights.jsonl")" -gt 0 ] || fail "$1/flights.jsonl is empty"
+  cmp -s <(jq -cS "$norm" "$1/flights.jsonl" | sort) <(jq -cS "$norm" "$2/flights.jsonl" | sort) ||
+    fail "$1 and $2 hold different flights"
+  for f in "$1"/*; do
+    case ${f##*/} in flights.jsonl | timing.json) continue ;; esac
+    diff -r "$f" "$2/${f##*/}" >/dev/null || fail "$f and $2/${f##*/} differ"
+  done
+  [ -n "$(ls "$1/figures")" ] || fail "$1/figures is empty"
+}
+
 # same_results A B: the report.json of directories A and B hold the same
 # results, environment and timing aside (as tests/test_runner.cpp compares),
 # the same tables, and the same statistics (but for the path of their source).

@@ -2,9 +2,10 @@
 # The GNU parallel lines of docs/scaling-out.md, run as the doc gives them:
 #   tests/scale_out/parallel_line.sh MHBENCH_BINARY
 # In a temporary folder laid out as a checkout (build/tools/mhbench, and a
-# small study at the path the doc's S= names), runs the doc's block, then
-# compares its merged report with an unsharded run. Exits 77 (skipped) where
-# GNU parallel or jq is missing.
+# small study at the path each block's S= names), runs the doc's block for a
+# study and its block for a UAV scenario study, and compares each merged
+# directory with an unsharded run. Exits 77 (skipped) where GNU parallel or
+# jq is missing.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -19,15 +20,28 @@ trap 'rc=$?; cd /; [ -n "${MHBENCH_KEEP:-}" ] && say "kept $tmp" || rm -rf "$tmp
 work=$tmp/work
 mkdir -p "$work/build/tools"
 ln -s "$binary" "$work/build/tools/mhbench"
-doc_block parallel >"$tmp/parallel.sh"
-study=$(sed -n 's/^S=\([^ ]*\).*/\1/p' "$tmp/parallel.sh")
-[ -n "$study" ] || fail "the parallel block of $doc names no study (a line S=FILE)"
-write_study "$work/$study"
 cd "$work"
 # --will-cite: no citation notice; HOME: GNU parallel's own files stay in the temporary folder
-HOME=$tmp PARALLEL=--will-cite bash -euo pipefail "$tmp/parallel.sh" >"$tmp/parallel.log" 2>&1 ||
-  { cat "$tmp/parallel.log" >&2; fail "the doc's parallel block failed"; }
-"$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null
-same_results whole out/study
+run_block() {
+  HOME=$tmp PARALLEL=--will-cite bash -euo pipefail "$1" >"$1.log" 2>&1 ||
+    { cat "$1.log" >&2; fail "the doc's block $(basename "$1" .sh) failed"; }
+}
+
+# a study
+doc_block parallel >"$tmp/parallel.sh"
+study=$(block_study "$tmp/parallel.sh")
+write_study "$study"
+run_block "$tmp/parallel.sh"
+timeout 60 "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null
+same_results whole "$(block_merged "$tmp/parallel.sh")"
 say "the doc's parallel line: the merged report holds the unsharded run's $(wc -l <whole/runs.jsonl) results"
+
+# a UAV scenario study: shards, merge, then the study's own output settings
+doc_block parallel-uav >"$tmp/parallel-uav.sh"
+study=$(block_study "$tmp/parallel-uav.sh")
+write_uav_study "$study"
+run_block "$tmp/parallel-uav.sh"
+timeout 60 "$binary" run "$study" --threads 2 --no-progress --out whole-uav >/dev/null 2>&1
+same_uav_outputs whole-uav "$(block_merged "$tmp/parallel-uav.sh")"
+say "the doc's UAV lines: the merged outputs and figures are the unsharded run's ($(wc -l <whole-uav/flights.jsonl) flights)"
 say "passed"

@@ -29,10 +29,14 @@ daemons=()        # "name:pid" of every daemon started, stopped in reverse order
 cleanup() {
   local rc=$? i name pid n left stopped=()
   trap - EXIT INT TERM
+  set +e  # clean up whatever fails
   cd /
   if [ -n "${SLURM_CONF:-}" ] && squeue -h >/dev/null 2>&1; then
     scancel --quiet --user=root 2>/dev/null || true
-    for ((n = 0; n < 50; ++n)); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.2; done
+    for ((n = 0; n < 50; ++n)); do  # (a dead slurmd ends no job)
+      [ -z "$(squeue -h 2>/dev/null)" ] || ! kill -0 "$(pid_of slurmd)" 2>/dev/null && break
+      sleep 0.2
+    done
   fi
   for ((i = ${#daemons[@]} - 1; i >= 0; --i)); do
     name=${daemons[i]%%:*} pid=${daemons[i]##*:}
@@ -53,15 +57,15 @@ cleanup() {
   fi
   if [ "$rc" -ne 0 ] && [ "$rc" -ne "$skip_code" ]; then
     for f in "$tmp"/log/*.log "$tmp"/work/slurm-*.out; do
-      [ -f "$f" ] && { echo "---- $f (last lines)" >&2; tail -n 15 "$f" >&2; }
+      [ -s "$f" ] && { echo "---- $f (last lines)" >&2; tail -n 15 "$f" >&2; }
     done
   fi
   if [ -n "${MHBENCH_SLURM_KEEP:-}" ]; then say "kept $tmp"; else rm -rf "$tmp"; fi
   exit "$rc"
 }
 trap cleanup EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+trap 'say "interrupted"; exit 130' INT
+trap 'say "terminated"; exit 143' TERM
 
 # start NAME COMMAND...: a daemon in the foreground of a background job, so $!
 # is the daemon's own PID.
@@ -70,6 +74,8 @@ start() {
   "$@" >"$tmp/log/$name.out" 2>&1 &
   daemons+=("$name:$!")
 }
+
+pid_of() { local d; for d in "${daemons[@]}"; do [ "${d%%:*}" = "$1" ] && echo "${d##*:}"; done; }
 
 # alive: fail when a daemon started here has died.
 alive() {
@@ -91,8 +97,9 @@ until_ok() {
 
 port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
 
-# ---- a private munge and Slurm
+# ---- a private munge and Slurm, run from the temporary folder
 mkdir -p "$tmp"/{log,state,spool,work}
+cd "$tmp"
 mkdir -m 755 "$tmp/munge"
 mungekey --create --keyfile="$tmp/munge/munge.key" 2>"$tmp/log/mungekey.log" || fail "mungekey failed"
 start munged munged --foreground --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/socket" \
@@ -151,10 +158,10 @@ mkdir -p "$work/build/tools"
 ln -s "$binary" "$work/build/tools/mhbench"
 doc_block job.sh >"$work/job.sh"
 doc_block merge.sh >"$work/merge.sh"
-study=$(sed -n 's/^S=\([^ ]*\).*/\1/p' "$work/job.sh")
-[ -n "$study" ] || fail "job.sh of $doc names no study (a line S=FILE)"
-write_study "$work/$study"
 cd "$work"
+study=$(block_study job.sh)
+merged=$(block_merged merge.sh)
+write_study "$study"
 
 # wait_done JOBID: wait until JOBID (every task of an array) has left the queue,
 # then fail unless each of its jobs COMPLETED with exit code 0.
@@ -171,10 +178,12 @@ shards=4
 array=$(SHARDS=$shards submit --array=0-$((shards - 1)) --cpus-per-task=1 job.sh)
 merge=$(submit --dependency=afterok:"$array" merge.sh)
 say "submitted array job $array (4 shards) and merge job $merge (afterok)"
-"$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null  # meanwhile, the unsharded run
+# meanwhile, the unsharded run (within the time limit)
+timeout $((deadline - SECONDS)) "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null ||
+  fail "the unsharded run failed or reached the time limit"
 wait_done "$array"
 wait_done "$merge"
-same_results whole out/study
+same_results whole "$merged"
 runs=$(wc -l <whole/runs.jsonl)
 say "the merged report of the 4 shards holds the unsharded run's $runs results"
 
