@@ -23,6 +23,13 @@ doc_block() {
   printf '%s\n' "$text"
 }
 
+# limited COMMAND...: COMMAND (and its children) stopped at $deadline (SECONDS),
+# which each test sets under ctest's TIMEOUT so that its own clean-up runs.
+limited() {
+  ((SECONDS < deadline)) || fail "time limit reached before: $*"
+  timeout $((deadline - SECONDS)) "$@"
+}
+
 # need CMD...: skip unless every command is installed.
 need() {
   local missing=()

@@ -15,6 +15,7 @@ need parallel jq
 parallel --version 2>/dev/null | grep -q '^GNU parallel' || skip "'parallel' is not GNU parallel (Debian: parallel)"
 binary=$(cd "$(dirname "$binary")" && pwd)/$(basename "$binary")
 
+deadline=$((SECONDS + ${MHBENCH_PARALLEL_TIME_LIMIT:-100}))  # under ctest's TIMEOUT
 tmp=$(mktemp -d /tmp/mhbench-parallel.XXXXXX)
 trap 'rc=$?; cd /; [ -n "${MHBENCH_KEEP:-}" ] && say "kept $tmp" || rm -rf "$tmp"; exit $rc' EXIT
 work=$tmp/work
@@ -23,8 +24,8 @@ ln -s "$binary" "$work/build/tools/mhbench"
 cd "$work"
 # --will-cite: no citation notice; HOME: GNU parallel's own files stay in the temporary folder
 run_block() {
-  HOME=$tmp PARALLEL=--will-cite bash -euo pipefail "$1" >"$1.log" 2>&1 ||
-    { cat "$1.log" >&2; fail "the doc's block $(basename "$1" .sh) failed"; }
+  HOME=$tmp PARALLEL=--will-cite limited bash -euo pipefail "$1" >"$1.log" 2>&1 ||
+    { cat "$1.log" >&2; fail "the doc's block $(basename "$1" .sh) failed or reached the time limit"; }
 }
 
 # a study
@@ -32,7 +33,7 @@ doc_block parallel >"$tmp/parallel.sh"
 study=$(block_study "$tmp/parallel.sh")
 write_study "$study"
 run_block "$tmp/parallel.sh"
-timeout 60 "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null
+limited "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null || fail "the unsharded run failed"
 same_results whole "$(block_merged "$tmp/parallel.sh")"
 say "the doc's parallel line: the merged report holds the unsharded run's $(wc -l <whole/runs.jsonl) results"
 
@@ -41,7 +42,8 @@ doc_block parallel-uav >"$tmp/parallel-uav.sh"
 study=$(block_study "$tmp/parallel-uav.sh")
 write_uav_study "$study"
 run_block "$tmp/parallel-uav.sh"
-timeout 60 "$binary" run "$study" --threads 2 --no-progress --out whole-uav >/dev/null 2>&1
+limited "$binary" run "$study" --threads 2 --no-progress --out whole-uav >/dev/null 2>&1 ||
+  fail "the unsharded UAV run failed"
 same_uav_outputs whole-uav "$(block_merged "$tmp/parallel-uav.sh")"
 say "the doc's UAV lines: the merged outputs and figures are the unsharded run's ($(wc -l <whole-uav/flights.jsonl) flights)"
 say "passed"

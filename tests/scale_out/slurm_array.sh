@@ -179,8 +179,7 @@ array=$(SHARDS=$shards submit --array=0-$((shards - 1)) --cpus-per-task=1 job.sh
 merge=$(submit --dependency=afterok:"$array" merge.sh)
 say "submitted array job $array (4 shards) and merge job $merge (afterok)"
 # meanwhile, the unsharded run (within the time limit)
-((SECONDS < deadline)) || fail "time limit reached before the unsharded run"
-timeout $((deadline - SECONDS)) "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null ||
+limited "$binary" run "$study" --threads 2 --no-progress --out whole >/dev/null ||
   fail "the unsharded run failed or reached the time limit"
 wait_done "$array"
 wait_done "$merge"
