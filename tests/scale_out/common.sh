@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by the scale-out tests (slurm_array.sh, parallel_line.sh): the
 # commands they run are the blocks of docs/scaling-out.md, read from the doc
 # itself, so the doc's recipes cannot rot unnoticed.
@@ -26,6 +27,7 @@ doc_block() {
 # limited COMMAND...: COMMAND (and its children) stopped at $deadline (SECONDS),
 # which each test sets under ctest's TIMEOUT so that its own clean-up runs.
 limited() {
+  # shellcheck disable=SC2154  # deadline: set by the test that sources this file
   ((SECONDS < deadline)) || fail "time limit reached before: $*"
   timeout $((deadline - SECONDS)) "$@"
 }

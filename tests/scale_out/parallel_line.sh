@@ -6,7 +6,10 @@
 # study and its block for a UAV scenario study, and compares each merged
 # directory with an unsharded run. Exits 77 (skipped) where GNU parallel or
 # jq is missing.
+# MHBENCH_PARALLEL_TIME_LIMIT=S (default 100) bounds the whole test; MHBENCH_PARALLEL_KEEP=1
+# keeps the temporary folder (logs, outputs) for a look.
 set -euo pipefail
+# shellcheck source=tests/scale_out/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 binary=${1:?usage: parallel_line.sh MHBENCH_BINARY}
@@ -17,7 +20,13 @@ binary=$(cd "$(dirname "$binary")" && pwd)/$(basename "$binary")
 
 deadline=$((SECONDS + ${MHBENCH_PARALLEL_TIME_LIMIT:-100}))  # under ctest's TIMEOUT
 tmp=$(mktemp -d /tmp/mhbench-parallel.XXXXXX)
-trap 'rc=$?; cd /; [ -n "${MHBENCH_KEEP:-}" ] && say "kept $tmp" || rm -rf "$tmp"; exit $rc' EXIT
+cleanup() {
+  local rc=$?
+  cd /
+  if [ -n "${MHBENCH_PARALLEL_KEEP:-}" ]; then say "kept $tmp"; else rm -rf "$tmp"; fi
+  exit "$rc"
+}
+trap cleanup EXIT
 work=$tmp/work
 mkdir -p "$work/build/tools"
 ln -s "$binary" "$work/build/tools/mhbench"

@@ -9,7 +9,10 @@
 # index and checks that it runs nothing. Every daemon started is stopped by
 # PID on any exit. Exits 77 (skipped) where Slurm cannot run: not root, or
 # slurm-wlm / munge / jq missing.
+# MHBENCH_SLURM_TIME_LIMIT=S (default 90) bounds the whole test; MHBENCH_SLURM_KEEP=1
+# keeps the temporary folder (logs, outputs) for a look.
 set -euo pipefail
+# shellcheck source=tests/scale_out/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 binary=${1:?usage: slurm_array.sh MHBENCH_BINARY}
