@@ -36,3 +36,14 @@ endif()
 # The includes follow the arrows of the CMake targets (docs/architecture.md).
 add_test(NAME include_arrows COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_arrows.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(include_arrows PROPERTIES LABELS unit)
+
+# The scale-out recipes of docs/scaling-out.md, run from the doc's own text: a
+# job array on a private Slurm (as root) and the GNU parallel line; each exits
+# 77 (skipped, saying why) where it cannot run. Not in the sanitizer build:
+# they test the recipes, not the code, and CI would run them twice.
+if(NOT MHBENCH_SANITIZE)
+  foreach(_s slurm_array parallel_line)
+    add_test(NAME scale_out.${_s} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale_out/${_s}.sh $<TARGET_FILE:mhbench>)
+    set_tests_properties(scale_out.${_s} PROPERTIES LABELS scale-out SKIP_RETURN_CODE 77 TIMEOUT 120)
+  endforeach()
+endif()
