@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -379,6 +380,41 @@ TEST(RunLog, RoundTripsExactlyAndSurvivesATornTail) {
         EXPECT_NE(std::string(e.what()).find("runs.jsonl:2:"), std::string::npos) << e.what();
     }
     fs::remove_all(dir);
+}
+
+TEST(RunLog, BoxFieldsRoundTripAndOldLogsStillRead) {
+    // A run whose final best lies outside the box, with its in-box best.
+    auto r = sample_record(0);
+    r.best_in_box = false;
+    r.in_box_best_value = 2529.284405550618;
+    r.in_box_error = 229.28440555061803;
+    const auto j = mh::record_to_json(r);
+    EXPECT_EQ(j.at("best_in_box"), false);
+    const auto back = mh::record_from_json(j);
+    ASSERT_TRUE(back.best_in_box.has_value());
+    EXPECT_FALSE(*back.best_in_box);
+    EXPECT_EQ(back.in_box_best_value, r.in_box_best_value);  // bit-exact
+    EXPECT_EQ(back.in_box_error, r.in_box_error);
+    // No point inside the box at all: null, read back as NaN.
+    r.best_in_box = false;
+    r.in_box_best_value = r.in_box_error = std::numeric_limits<double>::quiet_NaN();
+    const auto none = mh::record_from_json(mh::record_to_json(r));
+    EXPECT_TRUE(std::isnan(none.in_box_best_value));
+    EXPECT_TRUE(std::isnan(none.in_box_error));
+    // A record of a run log written before the fields existed: none of them
+    // is written back, and it reads as "unknown".
+    const auto old = sample_record(1);
+    const auto jo = mh::record_to_json(old);
+    EXPECT_FALSE(jo.contains("best_in_box"));
+    EXPECT_FALSE(jo.contains("in_box_error"));
+    const auto old_back = mh::record_from_json(jo);
+    EXPECT_FALSE(old_back.best_in_box.has_value());
+    EXPECT_TRUE(std::isnan(old_back.in_box_error));
+    EXPECT_EQ(old_back.best_value, old.best_value);
+    // Half of the fields is an error, not a silent default.
+    auto half = j;
+    half.erase("in_box_error");
+    EXPECT_THROW(mh::record_from_json(half), std::invalid_argument);
 }
 
 TEST(RunLog, CheckFindsMissingDuplicateConflictingAndForeignRuns) {

@@ -179,11 +179,36 @@ TEST(Tables, Csv) {
     const StudyStatistics s = compute_statistics(rep, "B");
     const std::string csv = results_csv(rep, s, 10);
     EXPECT_EQ(csv.substr(0, csv.find('\n')),
-              "algorithm,problem,dim,n,mean,std,median,mean_place,std_place,baseline,wilcoxon_p,wilcoxon_sign");
-    EXPECT_NE(csv.find("\nA,P1,10,5,3,1.5811388300841898,3,1st,2nd,B,0.0079365079365079361,+\n"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("\nB,P2,10,5,3,1.5811388300841898,3,1st,1st,B,,\n"), std::string::npos) << csv;
+              "algorithm,problem,dim,n,mean,std,median,mean_place,std_place,baseline,wilcoxon_p,wilcoxon_sign,"
+              "runs_best_outside,in_box_mean");
+    EXPECT_NE(csv.find("\nA,P1,10,5,3,1.5811388300841898,3,1st,2nd,B,0.0079365079365079361,+,,\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\nB,P2,10,5,3,1.5811388300841898,3,1st,1st,B,,,,\n"), std::string::npos) << csv;
     const std::string ranks = ranks_csv(s, rep, 10);
     EXPECT_NE(ranks.find("\nC_x,10,0,1,1,2.5,1,2,0.60653065971263342,"), std::string::npos) << ranks;
+}
+
+TEST(Tables, CellsRelyingOnPointsOutsideTheBoxAreMarked) {
+    Report rep = fixture();
+    const StudyStatistics s = compute_statistics(rep, "B");
+    const std::string plain = to_markdown(build_table(rep, s, 10, TableStatistic::mean));
+    EXPECT_EQ(plain.find("†"), std::string::npos);
+    for (auto& r : rep.results)
+        if (r.algorithm == "A" && r.problem == "P2") {
+            r.runs_best_outside = 2;
+            r.in_box_mean = 42.5;
+        } else {
+            r.runs_best_outside = 0;
+            r.in_box_mean = r.summary.mean;
+        }
+    const std::string md = to_markdown(build_table(rep, s, 10, TableStatistic::mean));
+    EXPECT_NE(md.find("↓†"), std::string::npos) << md;  // A on P2, worse than B
+    EXPECT_EQ(md.find("†"), md.rfind("†")) << md;          // that cell only
+    EXPECT_NE(md.find("Dagger: the final best of at least one run lies outside the search box"), std::string::npos);
+    EXPECT_NE(to_latex(build_table(rep, s, 10, TableStatistic::mean)).find("$^\\dagger$"), std::string::npos);
+    const std::string csv = results_csv(rep, s, 10);
+    EXPECT_NE(csv.find("\nA,P2,10,5,30,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find(",2,42.5\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\nB,P2,10,5,3,1.5811388300841898,3,1st,1st,B,,,0,3\n"), std::string::npos) << csv;
 }
 
 TEST(Tables, FormatValue) {

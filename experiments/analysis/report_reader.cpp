@@ -69,11 +69,22 @@ ResultRecord read_result(const JsonField& r) {
         rec.best_value = run["best_value"].number();
         rec.error = run["error"].number();
         rec.fes = run.has("fes") ? run["fes"].number() : 0;
+        if (run.has("best_in_box")) {  // optional (docs/report-format.md); null in_box_error: none inside
+            const JsonField b = run["best_in_box"];
+            if (!b.value().is_boolean()) b.fail("expected true or false");
+            rec.best_in_box = b.value().get<bool>();
+            if (run.has("in_box_error")) rec.in_box_error = run["in_box_error"].number();
+        }
         out.runs.push_back(rec);
     }
     if (out.runs.empty()) runs.fail("no runs");
     out.summary = read_summary(r["summary"]);
     out.convergence = read_convergence(r);
+    if (r.has("box")) {
+        const JsonField box = r["box"];
+        out.runs_best_outside = box["runs_best_outside"].integer();
+        if (box["in_box_error"].has("mean")) out.in_box_mean = box["in_box_error"]["mean"].number();
+    }
     return out;
 }
 

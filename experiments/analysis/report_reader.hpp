@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,6 +23,8 @@ struct RunRecord {
     double best_value = 0;
     double error = 0;
     double fes = 0;
+    std::optional<bool> best_in_box;  // absent in reports of older run logs
+    double in_box_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Convergence {
@@ -45,6 +48,10 @@ struct ResultRecord {
     std::vector<RunRecord> runs;
     ResultSummary summary;
     Convergence convergence;
+    // The runs whose final best lies outside the box (report "box"; nullopt
+    // when the runs did not record it) and the mean of their in-box best errors.
+    std::optional<int> runs_best_outside;
+    double in_box_mean = std::numeric_limits<double>::quiet_NaN();
 
     std::vector<double> errors() const;       // runs' errors, by run index
     std::vector<double> best_values() const;  // runs' best values, by run index

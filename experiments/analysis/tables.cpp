@@ -101,6 +101,12 @@ std::string legend(const TableModel& t) {
                          t.baseline, t.alpha);
     else
         s += fmt::format("Arrows against {}: up = smaller standard deviation, down = larger, approx = equal.", t.baseline);
+    bool outside = false;
+    for (const auto& row : t.cells)
+        for (const auto& c : row) outside = outside || c.outside > 0;
+    if (outside)
+        s += " Dagger: the final best of at least one run lies outside the search box (results CSV: "
+             "runs_best_outside, in_box_mean).";
     return s;
 }
 
@@ -162,6 +168,7 @@ TableModel build_table(const Report& report, const StudyStatistics& st, int dim,
             if (const ResultRecord* r = report.find(alg, p, dim)) {
                 c.present = true;
                 c.value = which == TableStatistic::mean ? r->summary.mean : r->summary.std;
+                c.outside = r->runs_best_outside.value_or(0);
                 if (alg != st.baseline) {
                     if (which == TableStatistic::mean) {
                         if (const WilcoxonCell* w = st.find(alg, p, dim)) c.arrow = arrow_for_sign(w->sign);
@@ -207,6 +214,7 @@ struct Markup {
     std::string (*arrow)(const std::string&);
     std::string first_open, first_close, second_open, second_close, third_open, third_close;
     std::string missing, counts_label;
+    std::string dagger;  // a cell whose runs' final best lies outside the box
 };
 
 std::string marked(const TableCell& c, const Markup& m) {
@@ -215,7 +223,7 @@ std::string marked(const TableCell& c, const Markup& m) {
     if (c.place == 1) v = m.first_open + v + m.first_close;
     else if (c.place == 2) v = m.second_open + v + m.second_close;
     else if (c.place == 3) v = m.third_open + v + m.third_close;
-    return v + m.arrow(c.arrow);
+    return v + m.arrow(c.arrow) + (c.outside > 0 ? m.dagger : "");
 }
 
 Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
@@ -266,7 +274,7 @@ Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
 }  // namespace
 
 std::string to_markdown(const TableModel& t, bool transposed) {
-    const Markup m{markdown_text, markdown_arrow, "**", "**", "_", "_", "<ins>", "</ins>", "—", "+/=/-"};
+    const Markup m{markdown_text, markdown_arrow, "**", "**", "_", "_", "<ins>", "</ins>", "—", "+/=/-", "†"};
     const Grid g = make_grid(t, transposed, m);
     const auto line = [](const std::vector<std::string>& cells) {
         std::string s = "|";
@@ -284,7 +292,8 @@ std::string to_markdown(const TableModel& t, bool transposed) {
 }
 
 std::string to_latex(const TableModel& t, bool transposed) {
-    const Markup m{latex_text, latex_arrow, "\\textbf{", "}", "\\textit{", "}", "\\underline{", "}", "--", "$+/=/-$"};
+    const Markup m{latex_text, latex_arrow, "\\textbf{", "}", "\\textit{", "}", "\\underline{", "}", "--", "$+/=/-$",
+                   "$^\\dagger$"};
     const Grid g = make_grid(t, transposed, m);
     const auto line = [](const std::vector<std::string>& cells) {
         std::string s;
@@ -311,17 +320,20 @@ std::string to_latex(const TableModel& t, bool transposed) {
 std::string results_csv(const Report& report, const StudyStatistics& st, int dim) {
     const TableModel mean = build_table(report, st, dim, TableStatistic::mean);
     const TableModel sd = build_table(report, st, dim, TableStatistic::std);
-    std::string s = "algorithm,problem,dim,n,mean,std,median,mean_place,std_place,baseline,wilcoxon_p,wilcoxon_sign\n";
+    std::string s = "algorithm,problem,dim,n,mean,std,median,mean_place,std_place,baseline,wilcoxon_p,wilcoxon_sign,"
+                    "runs_best_outside,in_box_mean\n";
     for (std::size_t i = 0; i < mean.algorithms.size(); ++i) {
         for (std::size_t j = 0; j < mean.problems.size(); ++j) {
             const ResultRecord* r = report.find(mean.algorithms[i], mean.problems[j], dim);
             if (r == nullptr) continue;
             const WilcoxonCell* w = st.find(mean.algorithms[i], mean.problems[j], dim);
-            s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r->algorithm), csv_field(r->problem), dim,
+            s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r->algorithm), csv_field(r->problem), dim,
                              r->summary.n, csv_number(r->summary.mean), csv_number(r->summary.std),
                              csv_number(r->summary.median), place_name(mean.cells[i][j].place),
                              place_name(sd.cells[i][j].place), csv_field(st.baseline), w ? csv_number(w->test.p) : "",
-                             w ? std::string(stats::sign_symbol(w->sign)) : "");
+                             w ? std::string(stats::sign_symbol(w->sign)) : "",
+                             r->runs_best_outside ? std::to_string(*r->runs_best_outside) : "",
+                             r->runs_best_outside && !std::isnan(r->in_box_mean) ? csv_number(r->in_box_mean) : "");
         }
     }
     return s;

@@ -22,6 +22,7 @@ struct TableCell {
     double value = 0;
     int place = 0;      // competition rank in its column (1 = lowest; ties share a place); 0 when absent
     std::string arrow;  // "up", "down", "same", or "" (the baseline's own row, or no comparison)
+    int outside = 0;    // runs whose final best lies outside the box (marked with a dagger)
 };
 
 struct TableModel {
@@ -52,7 +53,9 @@ TableModel build_table(const Report& report, const StudyStatistics& stats, int d
 std::string to_markdown(const TableModel& t, bool transposed = false);
 std::string to_latex(const TableModel& t, bool transposed = false);
 // Long form, one line per (algorithm, problem) of `dim`: n, mean, std, median,
-// mean_place and std_place (1st/2nd/3rd or empty), the Wilcoxon p and sign.
+// mean_place and std_place (1st/2nd/3rd or empty), the Wilcoxon p and sign,
+// the runs whose final best lies outside the box and the mean in-box best
+// error (both empty when the runs did not record them).
 std::string results_csv(const Report& report, const StudyStatistics& stats, int dim);
 // One line per algorithm: +/=/- counts and the Friedman mean rank of `dim`, with the test's values.
 std::string ranks_csv(const StudyStatistics& stats, const Report& report, int dim);

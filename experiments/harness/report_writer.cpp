@@ -164,7 +164,8 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                 const RunRecord& first = check.records.at(next);
                 res["optimum"] = first.optimum ? finite_or_null(*first.optimum) : json(nullptr);
                 json runs = json::array();
-                std::vector<double> errors;
+                std::vector<double> errors, in_box_errors;
+                int outside = 0;
                 std::vector<std::vector<double>> at(checkpoints_of(study, alg).size());
                 for (int r = 0; r < study.runs; ++r) {
                     const RunRecord& rec = check.records.at(next++);
@@ -178,6 +179,12 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                     json bp = json::array();
                     for (double v : rec.best_point) bp.push_back(finite_or_null(v));
                     run["best_point"] = bp;
+                    if (rec.best_in_box) {
+                        run["best_in_box"] = *rec.best_in_box;
+                        run["in_box_error"] = finite_or_null(rec.in_box_error);
+                        outside += *rec.best_in_box ? 0 : 1;
+                        in_box_errors.push_back(rec.in_box_error);
+                    }
                     // additions to the format: the run's own convergence trace
                     json tr = json::array();
                     for (std::size_t k = 0; k < rec.trace.size(); ++k) {
@@ -205,6 +212,16 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                                   {"min", finite_or_null(s.min)},
                                   {"max", finite_or_null(s.max)},
                                   {"ci95", json::array({finite_or_null(s.ci_low), finite_or_null(s.ci_high)})}};
+                // Where the bests lie, when every run recorded it: the runs whose final
+                // best is outside the box and the summary of the in-box best errors.
+                if (in_box_errors.size() == errors.size()) {
+                    const auto b = summarise(in_box_errors);
+                    res["box"] = {{"runs_best_outside", outside},
+                                  {"in_box_error", {{"mean", finite_or_null(b.mean)},
+                                                    {"median", finite_or_null(b.median)},
+                                                    {"min", finite_or_null(b.min)},
+                                                    {"max", finite_or_null(b.max)}}}};
+                }
                 json conv;
                 conv["fes"] = checkpoints_of(study, alg);
                 json mean = json::array(), median = json::array(), mn = json::array(), mx = json::array();

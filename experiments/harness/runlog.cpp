@@ -66,6 +66,11 @@ nlohmann::json record_to_json(const RunRecord& r) {
     json bp = json::array();
     for (double v : r.best_point) bp.push_back(finite_or_null(v));
     j["best_point"] = bp;
+    if (r.best_in_box) {
+        j["best_in_box"] = *r.best_in_box;
+        j["in_box_best_value"] = finite_or_null(r.in_box_best_value);
+        j["in_box_error"] = finite_or_null(r.in_box_error);
+    }
     j["trace"] = trace_json(r.trace);
     if (!r.improvements.empty()) j["improvements"] = trace_json(r.improvements);
     return j;
@@ -88,6 +93,11 @@ RunRecord record_from_json(const nlohmann::json& j) {
         r.fes = j.at("fes").get<long long>();
         r.wall_seconds = j.at("wall_seconds").get<double>();
         for (const auto& v : j.at("best_point")) r.best_point.push_back(number_from(v));
+        if (j.contains("best_in_box")) {  // optional: older run logs lack the three fields
+            r.best_in_box = j["best_in_box"].get<bool>();
+            r.in_box_best_value = number_from(j.at("in_box_best_value"));
+            r.in_box_error = number_from(j.at("in_box_error"));
+        }
         r.trace = trace_from(j.at("trace"));
         if (j.contains("improvements")) r.improvements = trace_from(j["improvements"]);
         return r;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -33,6 +34,13 @@ struct RunRecord {
     long long fes = 0;
     double wall_seconds = 0;
     std::vector<double> best_point;
+    // Where the best lies (EvalContext::best_point_in_box, best_in_box_*):
+    // whether best_point is inside the problem's box, and the best value and
+    // error among the evaluated points inside it (NaN when none was). Absent
+    // (nullopt, NaN) in run logs written before these fields existed.
+    std::optional<bool> best_in_box;
+    double in_box_best_value = std::numeric_limits<double>::quiet_NaN();
+    double in_box_error = std::numeric_limits<double>::quiet_NaN();
     std::vector<TracePoint> trace;         // at the study's checkpoints
     std::vector<TracePoint> improvements;  // only if the study records them
 

@@ -152,6 +152,11 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
     r.fes = ctx.used();
     r.wall_seconds = std::chrono::duration<double>(t1 - t0).count();
     r.best_point.assign(ctx.best_point().begin(), ctx.best_point().end());
+    r.best_in_box = ctx.best_point_in_box();
+    if (ctx.best_in_box_index() > 0) {
+        r.in_box_best_value = ctx.best_in_box_value();
+        r.in_box_error = ctx.best_in_box_error();
+    }
     r.trace = ctx.trace();
     r.improvements = ctx.improvements();
     return r;
