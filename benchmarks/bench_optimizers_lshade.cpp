@@ -12,25 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/cheap_sphere.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace {
 
-class CheapSphere final : public mh::Problem {
-public:
-    explicit CheapSphere(int d)
-        : mh::Problem("bench:sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                      std::vector<double>(static_cast<std::size_t>(d), 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += (v - 1.5) * (v - 1.5);
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
+using mh::bench::CheapSphere;
 
 void per_generation(benchmark::State& state, const std::string& name) {
     const int n = static_cast<int>(state.range(0));
