@@ -16,7 +16,8 @@ ParamSpec population_rule_param() {
 }
 
 int initial_population(const std::string& rule, int framework_population, int dim) {
-    if (rule == "18D") return round_int(18.0 * dim);
+    // "<k>D" (18D, 23D, 5D, ...): round(k D); anything else: the framework's N.
+    if (rule.size() >= 2 && rule.back() == 'D') return round_int(std::stod(rule.substr(0, rule.size() - 1)) * dim);
     return framework_population;
 }
 
@@ -84,6 +85,19 @@ int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int
     return n;
 }
 
+int remove_worst_stale_scan(std::span<double> x, std::span<double> fit, int n, int dim, int count) {
+    const auto d = static_cast<std::size_t>(dim);
+    const auto un = static_cast<std::size_t>(n);
+    for (int c = 0; c < count; ++c) {
+        std::size_t w = 0;
+        for (std::size_t i = 1; i < un; ++i)
+            if (fitness_less(fit[w], fit[i])) w = i;
+        std::memmove(x.data() + w * d, x.data() + (w + 1) * d, (un - w - 1) * d * sizeof(double));
+        std::memmove(fit.data() + w, fit.data() + w + 1, (un - w - 1) * sizeof(double));
+    }
+    return std::max(n - count, 0);
+}
+
 void sort_by_fitness(std::span<const double> fit, std::span<int> order) {
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -108,6 +122,22 @@ double weighted_lehmer_mean(std::span<const double> values, std::span<const doub
         den += w * values[k];
     }
     if (den == 0) return std::numeric_limits<double>::quiet_NaN();
+    return num / den;
+}
+
+double generalized_lehmer_mean(std::span<const double> values, std::span<const double> delta, double p, double m,
+                               double eps, double fallback) {
+    double total = 0;
+    for (double v : delta) total += v;
+    const bool usable = total > 0 && std::isfinite(total);
+    const std::size_t n = values.size();
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double w = usable ? delta[k] / total : 1.0 / static_cast<double>(n);
+        num += w * std::pow(values[k], p);
+        den += w * std::pow(values[k], p - m);
+    }
+    if (!(std::fabs(den) > eps)) return fallback;
     return num / den;
 }
 
@@ -143,6 +173,20 @@ void Archive::insert_lshade(Rng& rng, std::span<const double> x) {
     std::copy(x.begin(), x.end(), rows_.begin() + static_cast<std::ptrdiff_t>(slot * static_cast<std::size_t>(dim_)));
 }
 
+void Archive::insert_fitness_aware(Rng& rng, std::span<const double> x, double fx) {
+    std::size_t slot;
+    if (size_ < capacity_) {
+        slot = static_cast<std::size_t>(size_++);
+    } else {
+        if (capacity_ <= 0) return;
+        const auto cap = static_cast<std::size_t>(capacity_);
+        slot = rng.below(cap);
+        for (int probe = 0; probe < capacity_ && fit_[slot] < fx; ++probe) slot = rng.below(cap);
+    }
+    fit_[slot] = fx;
+    std::copy(x.begin(), x.end(), rows_.begin() + static_cast<std::ptrdiff_t>(slot * static_cast<std::size_t>(dim_)));
+}
+
 void Archive::append_unique(std::span<const double> x) {
     const auto d = static_cast<std::size_t>(dim_);
     for (int a = 0; a < size_; ++a) {
@@ -167,7 +211,10 @@ void Archive::shrink_random(Rng& rng, int a_max) {
     const auto d = static_cast<std::ptrdiff_t>(dim_);
     for (int i = 0; i < capacity_; ++i) {
         const int j = i + static_cast<int>(rng.below(static_cast<std::size_t>(size_ - i)));
-        if (j != i) std::swap_ranges(rows_.begin() + i * d, rows_.begin() + (i + 1) * d, rows_.begin() + j * d);
+        if (j != i) {
+            std::swap_ranges(rows_.begin() + i * d, rows_.begin() + (i + 1) * d, rows_.begin() + j * d);
+            std::swap(fit_[static_cast<std::size_t>(i)], fit_[static_cast<std::size_t>(j)]);
+        }
     }
     size_ = capacity_;
 }

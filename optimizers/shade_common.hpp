@@ -47,6 +47,8 @@ inline int round_int(double v) { return static_cast<int>(std::round(v)); }
 
 // How N_init is chosen (L/E/S §2): the framework's population (the paper's
 // comparison, N = 100) or the reference programs' own default round(18 D).
+// initial_population() reads any rule "<k>D" as round(k D) (NL-SHADE-LBC's
+// 23D, NL-SHADE-RSP-MID's 5D).
 ParamSpec population_rule_param();
 int initial_population(const std::string& rule, int framework_population, int dim);
 // initial_population(), refused with std::invalid_argument naming `algorithm`
@@ -79,6 +81,14 @@ enum class WorstTie {
 // relative order. NaN counts as the worst. Returns the new size n - count.
 int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int count, WorstTie tie);
 
+// The NL-SHADE codes' removal (NL-SHADE-LBC.md §6.5, NL-SHADE-RSP-MID.md
+// §6.7, option worst_removal = code): `count` times, the first slot with the
+// largest fitness among all n pre-reduction slots (the vacated end slots keep
+// stale copies) is removed by shifting the later slots down (slot n-1 keeps
+// its content); finally the first n - count slots are kept. Equals
+// remove_worst(LowestIndex) whenever count <= 1. Returns n - count.
+int remove_worst_stale_scan(std::span<double> x, std::span<double> fit, int n, int dim, int count);
+
 // Strict weak "better than" on fitness values with NaN last.
 inline bool fitness_less(double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); }
 
@@ -110,6 +120,14 @@ inline double sample_cauchy_unit(Rng& rng, double m, double scale = 0.1) {
 
 // ---------------------------------------------------------------------------
 // Success-history memories (L §6.4, E §6.4, S §6.4)
+
+// The generalised (biased) Lehmer mean of the NL-SHADE family,
+// Sum w v^p / Sum w v^(p-m), w_k = delta_k / Sum delta (NL-SHADE-LBC.md §6.4;
+// p = 2, m = 1 is the weighted Lehmer mean of NL-SHADE-RSP-MID.md §6.4).
+// IEEE powers: a value 0 with p - m < 0 makes the denominator +inf and the
+// mean 0. If |denominator| <= eps the result is `fallback`.
+double generalized_lehmer_mean(std::span<const double> values, std::span<const double> delta, double p, double m,
+                               double eps, double fallback);
 
 // Sum w v^2 / Sum w v with w_k = delta_k / Sum delta: the weighted Lehmer
 // mean. If the deltas do not give usable weights (their sum is 0 or not
@@ -266,7 +284,8 @@ public:
     // storage_rows: the most rows ever held (A_max for L-SHADE, A_max + N_init
     // for the JADE rule, which appends a whole generation before shrinking).
     Archive(int dim, int storage_rows)
-        : dim_(dim), rows_(static_cast<std::size_t>(dim) * static_cast<std::size_t>(std::max(storage_rows, 0))) {}
+        : dim_(dim), rows_(static_cast<std::size_t>(dim) * static_cast<std::size_t>(std::max(storage_rows, 0))),
+          fit_(static_cast<std::size_t>(std::max(storage_rows, 0)), std::numeric_limits<double>::quiet_NaN()) {}
 
     int size() const { return size_; }
     int capacity() const { return capacity_; }
@@ -277,6 +296,12 @@ public:
 
     void insert_lshade(Rng& rng, std::span<const double> x);
     void append_unique(std::span<const double> x);
+    // NL-SHADE-LBC's rule (NL-SHADE-LBC.md §6.3): rows carry their fitness;
+    // append while there is room, else probe q uniform in {0..A_max-1} and
+    // re-probe (at most A_max times) while the stored fitness is below fx;
+    // overwrite the last probed slot.
+    void insert_fitness_aware(Rng& rng, std::span<const double> x, double fx);
+    double fitness(int a) const { return fit_[static_cast<std::size_t>(a)]; }
     void shrink_truncate(int a_max);
     void shrink_random(Rng& rng, int a_max);
 
@@ -284,6 +309,7 @@ private:
     int storage_rows() const { return static_cast<int>(rows_.size() / static_cast<std::size_t>(dim_)); }
     int dim_;
     std::vector<double> rows_;
+    std::vector<double> fit_;  // per row; NaN unless inserted by insert_fitness_aware
     int size_ = 0;
     int capacity_ = 0;
 };
