@@ -28,6 +28,32 @@ int homographic_size(int p, int m, double c, double tau) {
     return shade::round_int(a + 1 / (c * tau + b));
 }
 
+double binomial_rate(double nfe, long long max_fes, double t_b) {
+    const double m = static_cast<double>(max_fes);
+    return nfe <= t_b * m ? 0.0 : (nfe / m - t_b) / (1 - t_b);
+}
+
+double archive_probability(double gain_a, int n_a, double gain_p, int n, double p_min, double p_max) {
+    if (n_a == 0) return 0.5;
+    const double a = gain_a / n_a;
+    if (a == 0) return 0.5;
+    if (n_a == n) return p_max;  // B = 0 / 0: the code's arithmetic ends at the upper clamp
+    const double b = gain_p / (n - n_a);
+    return std::clamp(a / (a + b), p_min, p_max);
+}
+
+std::size_t nearest_row(std::span<const double> rows, int n, std::span<const double> point) {
+    const std::size_t d = point.size();
+    std::size_t near = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+        double s = 0;
+        for (std::size_t j = 0; j < d; ++j) s += (rows[i * d + j] - point[j]) * (rows[i * d + j] - point[j]);
+        if (s < best) best = s, near = i;
+    }
+    return near;
+}
+
 namespace {
 double dist2(const double* a, const double* b, int d) {
     double s = 0;
@@ -242,7 +268,6 @@ void NlShadeRspMid::minimise(EvalContext& ctx) {
     const auto ub = ctx.upper();
     Rng& rng = ctx.rng();
     const long long max_fes = ctx.max_fes();
-    const double inf = std::numeric_limits<double>::infinity();
 
     const int n_init =
         shade::checked_initial_population("NL-SHADE-RSP-MID", init_population_, ctx.population(), dim, n_min_);
@@ -264,7 +289,6 @@ void NlShadeRspMid::minimise(EvalContext& ctx) {
     shade::Archive archive(dim, archive_rows);
     Memory memory(memory_per_dim_ * dim, mf0_, mcr0_);
     const double theta = 1 / (silhouette_factor_ * std::sqrt(static_cast<double>(dim)));
-    const double cr_b_start = t_b_ * static_cast<double>(max_fes);
     long long generation = 0;
 
     auto touches_bound = [&](const double* u) {
@@ -354,7 +378,7 @@ void NlShadeRspMid::minimise(EvalContext& ctx) {
                 const std::span<const double> x(pop.data() + i * d, d);
                 const std::span<double> u(trial.data() + i * d, d);
                 const double nfe_i = static_cast<double>(nfe0) + static_cast<double>(i);
-                const double cr_b = nfe_i <= cr_b_start ? 0.0 : (nfe_i / static_cast<double>(max_fes) - t_b_) / (1 - t_b_);
+                const double cr_b = rspmid::binomial_rate(nfe_i, max_fes, t_b_);
                 bool exp_i = exponential;
                 double cr = 0;
                 bool feasible = false;
@@ -440,13 +464,7 @@ void NlShadeRspMid::minimise(EvalContext& ctx) {
                 if (trace_) ++rec.midpoint_evals;
                 std::vector<double>& target = mid_target_parent_ ? pop : trial;
                 std::vector<double>& tval = mid_target_parent_ ? fit : g;
-                std::size_t near = 0;
-                double best = inf;
-                for (std::size_t i = 0; i < ung; ++i) {
-                    double s = 0;
-                    for (std::size_t j = 0; j < d; ++j) s += (target[i * d + j] - mu[j]) * (target[i * d + j] - mu[j]);
-                    if (s < best) best = s, near = i;
-                }
+                const std::size_t near = rspmid::nearest_row(std::span(target).first(ung * d), n, mu);
                 if (fm < tval[near]) {
                     std::copy(mu.begin(), mu.end(), target.begin() + static_cast<std::ptrdiff_t>(near * d));
                     tval[near] = fm;
@@ -498,19 +516,7 @@ void NlShadeRspMid::minimise(EvalContext& ctx) {
                 std::copy_n(trial.begin() + static_cast<std::ptrdiff_t>(i * d), d, x.begin());
                 fit[i] = g[i];
             }
-            if (n_a > 0) {
-                const double a = gain_a / n_a;
-                if (a == 0) {
-                    p_archive = 0.5;
-                } else if (n_a == n) {
-                    p_archive = pa_max_;
-                } else {
-                    const double b = gain_p / (n - n_a);
-                    p_archive = std::clamp(a / (a + b), pa_min_, pa_max_);
-                }
-            } else {
-                p_archive = 0.5;
-            }
+            p_archive = rspmid::archive_probability(gain_a, n_a, gain_p, n, pa_min_, pa_max_);
             if (bound_on_individual_) {
                 bool fire = false;
                 for (std::size_t i = 0; i < ung; ++i) {

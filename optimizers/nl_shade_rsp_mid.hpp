@@ -28,6 +28,18 @@ int homographic_size(int p, int m, double c, double tau);
 void two_means(Rng& rng, std::span<const double> data, int n, int d, double tol, int max_iter,
                std::span<double> centroids, std::span<int> labels, std::span<double> scratch);
 
+// The binomial crossover rate for a trial built after nfe evaluations (M §3):
+// 0 up to t_b max_fes, then (nfe / max_fes - t_b) / (1 - t_b).
+double binomial_rate(double nfe, long long max_fes, double t_b);
+
+// The archive-use probability after a selection (M §6.2): gain_a over the n_a
+// successful archive users, gain_p over the other n - n_a slots.
+double archive_probability(double gain_a, int n_a, double gain_p, int n, double p_min, double p_max);
+
+// The first row of rows[0..n) (dimension d) nearest to `point` (squared
+// Euclidean distance, first minimum).
+std::size_t nearest_row(std::span<const double> rows, int n, std::span<const double> point);
+
 // Mean silhouette score of a two-cluster labelling (M §6.5); 0 if a cluster is empty.
 double silhouette(std::span<const double> data, int n, int d, std::span<const int> labels);
 
