@@ -15,6 +15,7 @@
 
 #include "optimizers/box.hpp"
 #include "optimizers/nl_shade_lbc.hpp"
+#include "tests/support/nl_shade_testing.hpp"
 #include "tests/support/shade_testing.hpp"
 #include "tests/support/test_problems.hpp"
 
@@ -22,67 +23,8 @@ namespace {
 
 using namespace mh::nlshade;
 using mh::Rng;
-
-// A sphere with its optimum at x_j = +90 (even j) / -90 (odd j) (B §8.3 check 7),
-// or the plain sphere; it records every batch size and every evaluated point.
-class Sphere90 final : public mh::Problem {
-public:
-    Sphere90(int dim, bool shifted, double lo = -100, double hi = 100)
-        : mh::Problem("test:sphere90", std::vector<double>(static_cast<std::size_t>(dim), lo),
-                      std::vector<double>(static_cast<std::size_t>(dim), hi), 0.0),
-          shifted_(shifted) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (std::size_t j = 0; j < x.size(); ++j) {
-            const double c = shifted_ ? (j % 2 == 0 ? 90.0 : -90.0) : 0.0;
-            s += (x[j] - c) * (x[j] - c);
-        }
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-
-private:
-    bool shifted_;
-};
-
-struct Run {
-    double best = 0;
-    long long used = 0, outside = 0;
-    std::vector<int> batches;
-    std::vector<std::vector<double>> points;
-};
-
-template <class T>
-Run run(const std::string& name, const std::map<std::string, std::string>& overrides, const mh::Problem& p,
-        long long max_fes, int population, std::uint64_t seed, GenerationTrace* trace = nullptr,
-        bool keep_points = false) {
-    auto opt = mh::Registry::instance().create(name, overrides);
-    if (trace) dynamic_cast<T&>(*opt).set_trace(trace);
-    mh::EvalContext ctx(p, seed, {.max_fes = max_fes, .population = population});
-    struct Watch final : mh::EvalObserver {
-        std::span<const double> lo, hi;
-        bool keep = false;
-        long long outside = 0;
-        std::vector<std::vector<double>> points;
-        void on_evaluation(long long, std::span<const double> x, double) override {
-            for (std::size_t j = 0; j < x.size(); ++j)
-                if (!(x[j] >= lo[j] && x[j] <= hi[j])) {
-                    ++outside;
-                    break;
-                }
-            if (keep) points.emplace_back(x.begin(), x.end());
-        }
-    } w;
-    w.lo = p.lower();
-    w.hi = p.upper();
-    w.keep = keep_points;
-    ctx.add_observer(&w);
-    mh::run_optimizer(*opt, ctx);
-    return {ctx.best_value(), ctx.used(), w.outside, {}, std::move(w.points)};
-}
+using mh::test::Sphere90;
+using mh::test::run_nl;
 
 // ---------------------------------------------------------------------------
 // B §3 and §8.3 check 1: the non-linear size schedule
@@ -368,7 +310,7 @@ double median_best(const std::map<std::string, std::string>& o, bool shifted, lo
                    double& worst) {
     Sphere90 p(10, shifted);
     std::vector<double> best;
-    for (int s = 1; s <= runs; ++s) best.push_back(run<mh::NlShadeLbc>("NL-SHADE-LBC", o, p, max_fes, n, 500 + s).best);
+    for (int s = 1; s <= runs; ++s) best.push_back(run_nl<mh::NlShadeLbc>("NL-SHADE-LBC", o, p, max_fes, n, 500 + s).best);
     worst = *std::max_element(best.begin(), best.end());
     return mh::test::median(best);
 }
@@ -407,10 +349,10 @@ TEST(NlShadeLbcRun, EveryAlternativeReadingRuns) {
         {{"archive_shrink", "random"}},    {{"ties_replace", "false"}},          {{"no_success_reset", "false"}},
         {{"round_bias_exponent", "true"}}, {{"strict_distinct_indices", "true"}}};
     Sphere90 p(10, true);
-    const auto base = run<mh::NlShadeLbc>("NL-SHADE-LBC", {}, p, 6000, 100, 3);
+    const auto base = run_nl<mh::NlShadeLbc>("NL-SHADE-LBC", {}, p, 6000, 100, 3);
     for (const auto& v : variants) {
         GenerationTrace trace;
-        const auto r = run<mh::NlShadeLbc>("NL-SHADE-LBC", v, p, 6000, 100, 3, &trace);
+        const auto r = run_nl<mh::NlShadeLbc>("NL-SHADE-LBC", v, p, 6000, 100, 3, &trace);
         EXPECT_EQ(r.used, 6000) << v.begin()->first;
         EXPECT_EQ(r.outside, 0) << v.begin()->first;
         EXPECT_LT(r.best, 1e-2) << v.begin()->first;
@@ -430,7 +372,7 @@ TEST(NlShadeLbcRun, EveryAlternativeReadingRuns) {
     Sphere90 q(10, false);
     for (const char* rule : {"code", "exact"}) {
         GenerationTrace t;
-        const auto r = run<mh::NlShadeLbc>("NL-SHADE-LBC", {{"worst_removal", rule}}, q, 10000, 230, 9, &t);
+        const auto r = run_nl<mh::NlShadeLbc>("NL-SHADE-LBC", {{"worst_removal", rule}}, q, 10000, 230, 9, &t);
         EXPECT_EQ(r.used, 10000);
         EXPECT_EQ(t.front().size_end, 218) << rule;
     }
@@ -445,7 +387,7 @@ TEST(NlShadeLbcRun, ReplayOfTheFirstGeneration) {
     const auto d = static_cast<std::size_t>(dim);
     for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
         Sphere90 p(dim, false, -10, 10);
-        const auto r = run<mh::NlShadeLbc>("NL-SHADE-LBC", {}, p, 2 * n, n, seed, nullptr, true);
+        const auto r = run_nl<mh::NlShadeLbc>("NL-SHADE-LBC", {}, p, 2 * n, n, seed, nullptr, true);
         ASSERT_EQ(r.points.size(), 2u * n);
         Rng rng(seed);
         std::vector<std::vector<double>> x(n, std::vector<double>(d));
