@@ -22,44 +22,13 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/shade_bench.hpp"
 #include "cec2022/cec2022.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace {
 
-class CheapSphere final : public mh::Problem {
-public:
-    explicit CheapSphere(int d)
-        : mh::Problem("bench:sphere", std::vector<double>(static_cast<std::size_t>(d), -100.0),
-                      std::vector<double>(static_cast<std::size_t>(d), 100.0), 0.0) {}
-    double evaluate(std::span<const double> x) const override {
-        double s = 0;
-        for (double v : x) s += (v - 1.5) * (v - 1.5);
-        return s;
-    }
-    void evaluate_batch(std::span<const double> xs, std::span<double> out) const override {
-        const auto d = static_cast<std::size_t>(dim());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
-    }
-};
-
-void per_generation(benchmark::State& state, const std::string& name) {
-    const int n = static_cast<int>(state.range(0));
-    const int d = static_cast<int>(state.range(1));
-    constexpr long long kGenerations = 200;
-    CheapSphere p(d);
-    auto opt = mh::Registry::instance().create(name, {{"n_min", std::to_string(n)}});
-    const long long extra = name == "NL-SHADE-RSP-MID" ? 2 : 0;  // at most 2 midpoints per generation
-    std::uint64_t seed = 1;
-    for (auto _ : state) {
-        mh::EvalContext ctx(p, seed++, {.max_fes = n + kGenerations * (n + extra), .population = n});
-        mh::run_optimizer(*opt, ctx);
-        benchmark::DoNotOptimize(ctx.best_value());
-    }
-    state.counters["per_generation"] = benchmark::Counter(static_cast<double>(kGenerations),
-                                                          benchmark::Counter::kIsIterationInvariantRate |
-                                                              benchmark::Counter::kInvert);
-}
+using mh::bench::per_generation;
 
 void competition_run(benchmark::State& state, const std::string& name, int pop_per_dim) {
     const int function = static_cast<int>(state.range(0));
@@ -88,7 +57,8 @@ void competition_run(benchmark::State& state, const std::string& name, int pop_p
 
 void BM_NL_SHADE_LBC_PerGeneration(benchmark::State& s) { per_generation(s, "NL-SHADE-LBC"); }
 BENCHMARK(BM_NL_SHADE_LBC_PerGeneration)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
-void BM_NL_SHADE_RSP_MID_PerGeneration(benchmark::State& s) { per_generation(s, "NL-SHADE-RSP-MID"); }
+// At most 2 midpoints per generation.
+void BM_NL_SHADE_RSP_MID_PerGeneration(benchmark::State& s) { per_generation(s, "NL-SHADE-RSP-MID", 2); }
 BENCHMARK(BM_NL_SHADE_RSP_MID_PerGeneration)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
 
 void BM_NL_SHADE_LBC_CompetitionRun(benchmark::State& s) { competition_run(s, "NL-SHADE-LBC", 23); }
