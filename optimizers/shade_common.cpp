@@ -64,7 +64,8 @@ long long lpsr_generation_count(int n_init, int n_min, long long max_fes) {
     return g;
 }
 
-int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int count, WorstTie tie) {
+int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int count, WorstTie tie,
+                 std::span<int> carry) {
     const auto d = static_cast<std::size_t>(dim);
     for (int c = 0; c < count && n > 0; ++c) {
         int w = 0;
@@ -79,6 +80,7 @@ int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int
         const auto un = static_cast<std::size_t>(n);
         std::memmove(x.data() + uw * d, x.data() + (uw + 1) * d, (un - uw - 1) * d * sizeof(double));
         std::memmove(fit.data() + uw, fit.data() + uw + 1, (un - uw - 1) * sizeof(double));
+        if (!carry.empty()) std::memmove(carry.data() + uw, carry.data() + uw + 1, (un - uw - 1) * sizeof(int));
         --n;
     }
     return n;

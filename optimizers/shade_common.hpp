@@ -77,7 +77,10 @@ enum class WorstTie {
 // Removes `count` individuals one at a time, each time the one with the largest
 // fitness, compacting rows x (n x dim, row-major) and fit; survivors keep their
 // relative order. NaN counts as the worst. Returns the new size n - count.
-int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int count, WorstTie tie);
+// `carry` (if not empty: n values) is a per-individual counter compacted with
+// them (S-LSHADE-DP's stagnation counters travel with their individuals).
+int remove_worst(std::span<double> x, std::span<double> fit, int n, int dim, int count, WorstTie tie,
+                 std::span<int> carry = {});
 
 // Strict weak "better than" on fitness values with NaN last.
 inline bool fitness_less(double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); }
@@ -168,10 +171,12 @@ struct DonorIndices {
 };
 
 // pbest = order[u], u in {0..p_num-1}; r1 in {0..n-1} \ {i}; r2 in
-// {0..n+archive-1} \ {i, r1}, both by rejection on plain indices.
+// {0..n+archive-1} \ {i, r1}, both by rejection on plain indices. p_num = 0:
+// no p-best is drawn (pbest = -1), for mutations without one (S-LSHADE-DP's
+// DE/target/1).
 inline DonorIndices draw_donors(Rng& rng, int i, int n, int archive_size, std::span<const int> order, int p_num) {
-    DonorIndices d{};
-    d.pbest = order[rng.below(static_cast<std::size_t>(p_num))];
+    DonorIndices d{-1, 0, 0};
+    if (p_num > 0) d.pbest = order[rng.below(static_cast<std::size_t>(p_num))];
     do d.r1 = static_cast<int>(rng.below(static_cast<std::size_t>(n)));
     while (d.r1 == i);
     do d.r2 = static_cast<int>(rng.below(static_cast<std::size_t>(n + archive_size)));

@@ -2,6 +2,7 @@
 // code. A new optimizer is covered as soon as it registers.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -172,7 +173,13 @@ TEST(Registry, UnknownNameListsTheRegisteredOnes) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, Conformance, ::testing::ValuesIn(Registry::instance().names()),
-                         [](const auto& info) { return info.param; });
+// Test names may hold only letters, digits and '_': a registry name such as
+// "S-LSHADE-DP" becomes "S_LSHADE_DP" here.
+INSTANTIATE_TEST_SUITE_P(All, Conformance, ::testing::ValuesIn(Registry::instance().names()), [](const auto& info) {
+    std::string name = info.param;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+});
 
 }  // namespace

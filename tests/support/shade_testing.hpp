@@ -48,10 +48,11 @@ struct ShadeRun {
     long long outside = 0;
 };
 
-// Runs a registered optimizer of the family; T is its class (for set_trace).
-template <class T>
+// Runs a registered optimizer of the family; T is its class (for set_trace),
+// Trace the record type its set_trace() takes.
+template <class T, class Trace = shade::GenerationTrace>
 ShadeRun run_shade(const std::string& name, const std::map<std::string, std::string>& overrides, const Problem& p,
-                   long long max_fes, int population, std::uint64_t seed, shade::GenerationTrace* trace = nullptr) {
+                   long long max_fes, int population, std::uint64_t seed, Trace* trace = nullptr) {
     auto opt = Registry::instance().create(name, overrides);
     if (trace) dynamic_cast<T&>(*opt).set_trace(trace);
     EvalContext ctx(p, seed, {.max_fes = max_fes, .population = population});
