@@ -1,5 +1,5 @@
 // The optimizers' own cost per generation (LSHADE, LSHADE_cnEpSin,
-// LSHADE_SPACMA) on a trivially cheap problem (the sphere: D multiply-adds per
+// LSHADE_SPACMA, S-LSHADE-DP) on a trivially cheap problem (the sphere: D multiply-adds per
 // point), at N = 100, D = 10 and N = 30, D = 3.
 //
 // PerGeneration: n_min = N keeps the population at N for the whole run, so
@@ -71,5 +71,6 @@ void full_run(benchmark::State& state, const std::string& name) {
 MH_SHADE_BENCH(LSHADE, "LSHADE")
 MH_SHADE_BENCH(LSHADE_cnEpSin, "LSHADE_cnEpSin")
 MH_SHADE_BENCH(LSHADE_SPACMA, "LSHADE_SPACMA")
+MH_SHADE_BENCH(S_LSHADE_DP, "S-LSHADE-DP")
 
 }  // namespace

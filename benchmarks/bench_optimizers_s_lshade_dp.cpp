@@ -1,9 +1,6 @@
-// S-LSHADE-DP's cost, two ways.
-//
-// PerGeneration (like bench_optimizers_lshade): n_min = N keeps the population
-// at N, 200 generations after the initialisation on a trivially cheap sphere;
-// "per_generation" is the wall time of one generation, the N evaluations
-// included. With max_fes = 201 N the first 100 generations have CR = 0.
+// S-LSHADE-DP's whole runs against the authors' code. (Its cost per
+// generation is measured with the rest of the family in
+// bench_optimizers_lshade.cpp: BM_S_LSHADE_DP_PerGeneration.)
 //
 // FullRun200k: whole runs at D = 10, N_init = 100, max_fes = 200,000 (no
 // target stop, the full budget) on the functions whose CPU seconds per run
@@ -15,7 +12,6 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "cec2022/cec2022.hpp"
@@ -39,24 +35,6 @@ public:
         for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(xs.subspan(i * d, d));
     }
 };
-
-void BM_S_LSHADE_DP_PerGeneration(benchmark::State& state) {
-    const int n = static_cast<int>(state.range(0));
-    const int d = static_cast<int>(state.range(1));
-    constexpr long long kGenerations = 200;
-    PlainSphere p(d);
-    auto opt = mh::Registry::instance().create("S-LSHADE-DP", {{"n_min", std::to_string(n)}});
-    std::uint64_t seed = 1;
-    for (auto _ : state) {
-        mh::EvalContext ctx(p, seed++, {.max_fes = n * (kGenerations + 1), .population = n});
-        mh::run_optimizer(*opt, ctx);
-        benchmark::DoNotOptimize(ctx.best_value());
-    }
-    state.counters["per_generation"] = benchmark::Counter(static_cast<double>(kGenerations),
-                                                          benchmark::Counter::kIsIterationInvariantRate |
-                                                              benchmark::Counter::kInvert);
-}
-BENCHMARK(BM_S_LSHADE_DP_PerGeneration)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
 
 // range(0): CEC 2022 function number, 0 = the plain sphere.
 void BM_S_LSHADE_DP_FullRun200k(benchmark::State& state) {
