@@ -37,7 +37,7 @@ AlgorithmInfo SLshadeDp::info() {
         "doi:10.1145/3520304.3529075 (CEC 2022 entry S_LSHADE_DP); follows the submitted C++ code s_lshade_dp.cpp "
         "of P-N-Suganthan/2022-SO-BO";
     i.params = {
-        ParamSpec::integer("n_min", 4, 4, 100000, "final population size N_min (N_init is the caller's population)"),
+        ParamSpec::integer("n_min", 4, 4, 100000, "final population size N_min (N_init is the caller's population, raised to max(4, N_min))"),
         ParamSpec::integer("memory_size", 6, 1, 100000, "slots H of each F memory"),
         ParamSpec::real("arc_rate", 2.6, 0, 1000, "archive factor r_arc: A_max = round(r_arc N_init), then floor(r_arc N_g)"),
         ParamSpec::real("p_best_rate", 0.11, 0, 1, "D5: p-best fraction p: pool max(2, round(p N_g)) (paper: 0.10)"),
