@@ -52,8 +52,10 @@ AlgorithmInfo LshadeCnEpSin::info() {
                            "A6: midpoint-repair the trials of the rotated crossover (false = reference: evaluate "
                            "them as they are, possibly outside the box)"),
         ParamSpec::integer("gmax", 0, 0, 1000000000,
-                           "A1: generation horizon G_max of the sinusoids; 0 = simulate the LPSR schedule (spec); "
-                           "> 0 = this fixed value (e.g. 2163 hard-coded for D = 10 in the reference)"),
+                           "A1: generation horizon G_max of the sinusoids; 0 = simulate the LPSR schedule (spec; "
+                           "planned for schedule_max_fes); > 0 = this fixed value (e.g. 2163 hard-coded for D = 10 "
+                           "in the reference, 100 = the seed's 'iterations' in the section 8 variant)"),
+        schedule_budget_param(),
         ParamSpec::choice("config_choice", "max", {"max", "roulette"},
                           "A2: after the learning period take the configuration with the larger success rate "
                           "(reference) or draw it with probability p1 (SaDE-style roulette)"),
@@ -70,6 +72,7 @@ LshadeCnEpSin::LshadeCnEpSin(const Params& p)
       h_(static_cast<int>(p.integer("memory_size"))),
       lp_(static_cast<int>(p.integer("learning_period"))),
       gmax_(p.integer("gmax")),
+      schedule_max_fes_(p.integer("schedule_max_fes")),
       r_arc_(p.real("arc_rate")),
       p_(p.real("p_best_rate")),
       pb_(p.real("pb")),
@@ -82,7 +85,7 @@ LshadeCnEpSin::LshadeCnEpSin(const Params& p)
 
 long long LshadeCnEpSin::horizon(int n_init, long long max_fes) const {
     if (gmax_ > 0) return gmax_;
-    return std::max<long long>(1, lpsr_generation_count(n_init, n_min_, max_fes));
+    return std::max<long long>(1, lpsr_generation_count(n_init, n_min_, schedule_budget(schedule_max_fes_, max_fes)));
 }
 
 void LshadeCnEpSin::minimise(EvalContext& ctx) {
@@ -91,11 +94,14 @@ void LshadeCnEpSin::minimise(EvalContext& ctx) {
     const auto lb = ctx.lower();
     const auto ub = ctx.upper();
     Rng& rng = ctx.rng();
-    const long long max_fes = ctx.max_fes();
+    // The budget the LPSR plan and the half-budget switch are scheduled for:
+    // the run's (spec) or schedule_max_fes (§8 variant); the run itself stops
+    // at ctx.max_fes().
+    const long long plan_fes = schedule_budget(schedule_max_fes_, ctx.max_fes());
 
     const int n_init = checked_initial_population("LSHADE_cnEpSin", init_population_, ctx.population(), dim, n_min_);
     const auto un = static_cast<std::size_t>(n_init);
-    const long long g_max = horizon(n_init, max_fes);  // §3: computed before the run
+    const long long g_max = horizon(n_init, ctx.max_fes());  // §3: computed before the run
 
     std::vector<double> pop(un * d), fit(un), trial(un * d), ftrial(un), f_i(un), cr_i(un), freq_i(un), dist(un);
     std::vector<unsigned char> mask(un * d);
@@ -143,7 +149,7 @@ void LshadeCnEpSin::minimise(EvalContext& ctx) {
 
         // Step 3: sinusoidal F in the first half (nfes <= max_fes / 2).
         int config = 0;
-        if (2 * nfes_before <= max_fes) {
+        if (2 * nfes_before <= plan_fes) {
             if (g <= lp_) {
                 config = rng.uniform() < 0.5 ? 1 : 2;
             } else {
@@ -283,7 +289,7 @@ void LshadeCnEpSin::minimise(EvalContext& ctx) {
 
         // Step 13: LPSR (worst removed one by one, highest index among equal
         // worst), then A_max = round(r_arc N_g) and a random-subset shrink.
-        const int n_new = lpsr_next_size(n, n_init, n_min_, max_fes, ctx.used());
+        const int n_new = lpsr_next_size(n, n_init, n_min_, plan_fes, ctx.used());
         if (n_new < n) {
             n = remove_worst(pop, fit, n, dim, n - n_new, WorstTie::HighestIndex);
             archive.shrink_random(rng, round_int(r_arc_ * n));

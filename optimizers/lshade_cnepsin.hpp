@@ -53,14 +53,15 @@ public:
     // Tests only: a record per completed generation (allocates).
     void set_trace(shade::GenerationTrace* trace) { trace_ = trace; }
 
-    // G_max for a run (§3, A1): the `gmax` parameter if > 0, else the number of
-    // generations of the LPSR schedule (at least 1).
+    // G_max for a run with budget max_fes (§3, A1): the `gmax` parameter if > 0,
+    // else the number of generations of the LPSR schedule planned for
+    // schedule_budget(schedule_max_fes, max_fes) (at least 1).
     long long horizon(int n_init, long long max_fes) const;
 
 private:
     std::string init_population_;
     int n_min_, h_, lp_;
-    long long gmax_;
+    long long gmax_, schedule_max_fes_;
     double r_arc_, p_, pb_, ps_, freq0_, cond_max_;
     bool repair_rotated_;
     std::string config_choice_, archive_start_rounding_;

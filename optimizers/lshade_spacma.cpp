@@ -59,6 +59,7 @@ AlgorithmInfo LshadeSpacma::info() {
         ParamSpec::boolean("sigma_guard", true,
                            "B8: switch the hybridisation off when sigma becomes non-finite or 0 (spec's recommended "
                            "guard, not in the reference)"),
+        schedule_budget_param(),
         archive_start_rounding_param(),
     };
     i.min_population = 4;
@@ -69,6 +70,7 @@ LshadeSpacma::LshadeSpacma(const Params& p)
     : init_population_(p.choice("init_population")),
       n_min_(static_cast<int>(p.integer("n_min"))),
       h_(static_cast<int>(p.integer("memory_size"))),
+      schedule_max_fes_(p.integer("schedule_max_fes")),
       r_arc_(p.real("arc_rate")),
       p_(p.real("p_best_rate")),
       f_lo_(p.real("f_lo")),
@@ -95,7 +97,10 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
     const auto lb = ctx.lower();
     const auto ub = ctx.upper();
     Rng& rng = ctx.rng();
-    const long long max_fes = ctx.max_fes();
+    // The budget the LPSR plan and the half-budget switch are scheduled for:
+    // the run's (spec) or schedule_max_fes (§8 variant); the run itself stops
+    // at ctx.max_fes().
+    const long long plan_fes = schedule_budget(schedule_max_fes_, ctx.max_fes());
 
     const int n_init = checked_initial_population("LSHADE_SPACMA", init_population_, ctx.population(), dim, n_min_);
     const auto un = static_cast<std::size_t>(n_init);
@@ -148,7 +153,7 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
         const int archive_size_start = archive.size(), archive_capacity_start = archive.capacity();
         sort_by_fitness(std::span(fit).first(ung), std::span(order).first(ung));  // step 1
         const int p_num = pbest_count(p_, n);
-        const bool first_half = 2 * nfes_before <= max_fes;  // B7: nfes <= max_fes / 2 at generation start
+        const bool first_half = 2 * nfes_before <= plan_fes;  // B7: nfes <= max_fes / 2 at generation start
         int n_class2 = 0;
 
         for (std::size_t i = 0; i < ung; ++i) {
@@ -215,7 +220,7 @@ void LshadeSpacma::minimise(EvalContext& ctx) {
         }
 
         // Step 13: LPSR; archive shrink; mu, weights and mu_eff follow N_g.
-        const int n_new = lpsr_next_size(n, n_init, n_min_, max_fes, ctx.used());
+        const int n_new = lpsr_next_size(n, n_init, n_min_, plan_fes, ctx.used());
         if (n_new < n) {
             n = remove_worst(pop, fit, n, dim, n - n_new, WorstTie::HighestIndex);
             archive.shrink_random(rng, round_int(r_arc_ * n));

@@ -123,6 +123,7 @@ public:
 private:
     std::string init_population_;
     int n_min_, h_;
+    long long schedule_max_fes_;
     double r_arc_, p_, f_lo_, f_width_, fcp_init_, fcp_rate_, fcp_min_, fcp_max_, sigma0_;
     std::string fcp_rule_, cma_init_, archive_start_rounding_;
     bool recompute_rates_, sigma_guard_;

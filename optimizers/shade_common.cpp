@@ -15,6 +15,13 @@ ParamSpec population_rule_param() {
                              "used N = 100), 18D = round(18 D) as in the reference programs");
 }
 
+ParamSpec schedule_budget_param() {
+    return ParamSpec::integer("schedule_max_fes", 0, 0, 1000000000000000LL,
+                              "budget the LPSR plan and the half-budget switch are scheduled for; 0 = the run's "
+                              "budget (spec); > 0 = this many evaluations while the run stops at its own budget "
+                              "(spec section 8 variant: 100000 = 10,000 D of an unadapted CEC 2017 wrapper at D = 10)");
+}
+
 int initial_population(const std::string& rule, int framework_population, int dim) {
     if (rule == "18D") return round_int(18.0 * dim);
     return framework_population;

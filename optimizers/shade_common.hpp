@@ -54,6 +54,16 @@ int initial_population(const std::string& rule, int framework_population, int di
 int checked_initial_population(const char* algorithm, const std::string& rule, int framework_population, int dim,
                                int n_min);
 
+// The budget the schedules are planned for: the LPSR plan, the half-budget
+// switch and (cnEpSin) the G_max simulation. Parameter `schedule_max_fes`: 0 =
+// the run's own budget (the specs' rule); > 0 = that many evaluations while the
+// run still stops at its own budget: the variant of E §8 and S §8 (an
+// unadapted CEC 2017 wrapper planning for 10,000 D = 100,000 at D = 10).
+ParamSpec schedule_budget_param();
+inline long long schedule_budget(long long schedule_max_fes, long long run_max_fes) {
+    return schedule_max_fes > 0 ? schedule_max_fes : run_max_fes;
+}
+
 // N_plan(nfes) = round(((N_min - N_init) / max_fes) * nfes + N_init)  (L §3).
 int lpsr_planned_size(int n_init, int n_min, long long max_fes, long long nfes);
 
