@@ -104,6 +104,57 @@ TEST(CnEpSin, GenerationsOfTheSpecInARun) {
     EXPECT_LT(outside, trials / 10);
 }
 
+TEST(CnEpSinSchedule, HorizonOfTheScheduleBudget) {
+    // G_max simulated for schedule_max_fes when it is set: the reference's
+    // D = 10 constant 2163 (N_init = 180, 100,000 evaluations, §8 check 2) for a
+    // run that stops at 10,000; the fixed gmax wins over the simulation.
+    const auto params = mh::LshadeCnEpSin::info().params;
+    mh::LshadeCnEpSin plan(mh::Params("LSHADE_cnEpSin", params, {{"schedule_max_fes", "100000"}}));
+    EXPECT_EQ(plan.horizon(180, 10000), 2163);
+    mh::LshadeCnEpSin variant(
+        mh::Params("LSHADE_cnEpSin", params, {{"schedule_max_fes", "100000"}, {"gmax", "100"}}));
+    EXPECT_EQ(variant.horizon(100, 10000), 100);
+}
+
+TEST(CnEpSin, Cec2017ScheduleVariant) {
+    // The spec §8 variant of the seed study (LSHADE_cnEpSin-cec2017-schedule):
+    // LPSR plan and half-budget switch for 100,000 evaluations, G_max = 100,
+    // the run stopped at 10,000 (the sizes: tests/support/shade_testing.hpp).
+    mh::test::BatchRecordingSphere p(10);
+    GenerationTrace trace;
+    const auto r = mh::test::run_shade<mh::LshadeCnEpSin>(
+        "LSHADE_cnEpSin", {{"schedule_max_fes", "100000"}, {"gmax", "100"}}, p, 10000, 100, 21, &trace);
+    EXPECT_EQ(r.used, 10000);
+    const auto s = mh::test::cec2017_schedule_sizes_at_10000();
+    ASSERT_EQ(s.size(), 105u);
+    ASSERT_EQ(p.batches.size(), 106u);  // initial population + 105 generations
+    EXPECT_EQ(p.batches[0], 100);
+    for (std::size_t g = 0; g + 1 < s.size(); ++g) EXPECT_EQ(p.batches[g + 1], s[g]) << "generation " << g + 1;
+    EXPECT_EQ(p.batches[105], 7);  // 9993 + 7 = 10,000
+    ASSERT_EQ(trace.size(), 104u);  // the truncated generation leaves no record
+    int config2 = 0;
+    for (const auto& g : trace) {
+        const auto k = static_cast<std::size_t>(g.generation - 1);
+        EXPECT_EQ(g.size, s[k]);
+        EXPECT_EQ(g.size_end, s[k + 1]) << "generation " << g.generation;
+        // No switch: every generation is a first-half one with a sinusoidal F.
+        EXPECT_NE(g.config, 0) << "generation " << g.generation;
+        if (g.config == 2) {
+            ++config2;
+            // Amplitude g / G_max with G_max = 100: beyond generation 100 it
+            // exceeds 0.5, so F may leave (0, 1] (the literal formula).
+            for (double f : g.f) EXPECT_LE(std::fabs(f - 0.5), 0.5 * g.generation / 100.0 + 1e-12);
+        }
+    }
+    EXPECT_GT(config2, 0);
+    EXPECT_EQ(trace.back().nfes_before, 9903);
+    EXPECT_EQ(trace.back().size_end, 90);
+    // The run's own plan (default) for comparison: switch at generation 68.
+    GenerationTrace own;
+    mh::test::run_shade<mh::LshadeCnEpSin>("LSHADE_cnEpSin", {{"gmax", "100"}}, p, 10000, 100, 21, &own);
+    for (const auto& g : own) EXPECT_EQ(g.config != 0, g.generation <= 67) << "generation " << g.generation;
+}
+
 TEST(CnEpSin, ConfigurationIsSuccessDrivenAfterTheLearningPeriod) {
     // After LP generations the configuration follows the success rates of the
     // last LP entries: recompute them from the trace and compare.

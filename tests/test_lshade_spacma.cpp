@@ -158,6 +158,43 @@ TEST(LshadeSpacma, SphereRunFollowsTheSpec) {
     EXPECT_NEAR(mh::test::median(fcp_late), 0.23, 0.05);
 }
 
+TEST(LshadeSpacma, Cec2017ScheduleVariant) {
+    // The spec §8 variant of the seed study (LSHADE_SPACMA-cec2017-schedule):
+    // LPSR plan and half-budget switch for 100,000 evaluations, the run
+    // stopped at 10,000 (the sizes: tests/support/shade_testing.hpp).
+    mh::test::BatchRecordingSphere p(10);
+    GenerationTrace trace;
+    const auto r =
+        mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", {{"schedule_max_fes", "100000"}}, p, 10000, 100, 21, &trace);
+    EXPECT_EQ(r.used, 10000);
+    const auto s = mh::test::cec2017_schedule_sizes_at_10000();
+    ASSERT_EQ(s.size(), 105u);
+    ASSERT_EQ(p.batches.size(), 106u);  // initial population + 105 generations
+    EXPECT_EQ(p.batches[0], 100);
+    for (std::size_t g = 0; g + 1 < s.size(); ++g) EXPECT_EQ(p.batches[g + 1], s[g]) << "generation " << g + 1;
+    EXPECT_EQ(p.batches[105], 7);  // 9993 + 7 = 10,000
+    ASSERT_EQ(trace.size(), 104u);  // the truncated generation leaves no record
+    for (const auto& g : trace) {
+        const auto k = static_cast<std::size_t>(g.generation - 1);
+        EXPECT_EQ(g.size, s[k]);
+        EXPECT_EQ(g.size_end, s[k + 1]) << "generation " << g.generation;
+        // No switch: uniform F in [0.45, 0.55) in every generation.
+        for (double f : g.f) EXPECT_TRUE(f >= 0.45 && f < 0.55) << "generation " << g.generation << ": " << f;
+        EXPECT_EQ(g.archive_capacity_end, static_cast<int>(std::lround(1.4 * g.size_end)));
+    }
+    EXPECT_EQ(trace.back().nfes_before, 9903);
+    // The run's own plan (default) for comparison: the switch at generation 68
+    // (first generation starting after 5,000 evaluations), adaptive F after it.
+    GenerationTrace own;
+    mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", {}, p, 10000, 100, 21, &own);
+    ASSERT_GT(own.size(), 68u);
+    EXPECT_LE(2 * own[66].nfes_before, 10000);  // generation 67
+    EXPECT_GT(2 * own[67].nfes_before, 10000);  // generation 68
+    bool adaptive = false;
+    for (double f : own[67].f) adaptive = adaptive || f < 0.45 || f >= 0.55;
+    EXPECT_TRUE(adaptive);
+}
+
 TEST(LshadeSpacma, SwitchesToClassOneOnlyWhenTheHybridisationStops) {
     // sigma0 = 1e-300: the first mean shift divided by sigma overflows the
     // evolution path and sigma becomes infinite; the guard (6.5 item 3)

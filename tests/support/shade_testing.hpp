@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizers/optimizer.hpp"
@@ -71,6 +72,33 @@ ShadeRun run_shade(const std::string& name, const std::map<std::string, std::str
     ctx.add_observer(&watch);
     run_optimizer(*opt, ctx);
     return {ctx.best_value(), ctx.used(), watch.outside};
+}
+
+// The schedule of the spec section 8 variant (LSHADE_cnEpSin.md, LSHADE_SPACMA.md):
+// N_init = 100, N_min = 4, the LPSR plan for schedule_max_fes = 100,000, the
+// run stopped at 10,000 evaluations. Derived by hand from
+// N_plan(nfes) = round(100 - 96 nfes / 100000) = round(100 - 0.00096 nfes):
+// N_plan <= k iff nfes > (99.5 - k) / 0.00096, i.e. the size drops to 99 after
+// the first generation ending beyond 520.8 evaluations, to 98 beyond 1562.5, to
+// 97 beyond 2604.2, ... to 90 beyond 9895.8. With the initial 100 evaluations:
+//   size 100 in generations   1-5   (ending at  200 ..  600: 600 > 520.8)
+//        99              6-15  ( 699 .. 1590)      98 16-26 (1688 .. 2668)
+//        97             27-37  (2765 .. 3735)      96 38-47 (3831 .. 4695)
+//        95             48-58  (4790 .. 5740)      94 59-69 (5834 .. 6774)
+//        93             70-81  (6867 .. 7890)      92 82-92 (7982 .. 8902)
+//        91             93-103 (8993 .. 9903)      90 104   (9993)
+// and generation 105 (size 90) is cut after its first 7 trials at 10,000.
+// One reduction by a single individual every 10-12 generations: the run ends
+// at 90 of its 100 individuals, instead of 4 under the run's own plan. The
+// half-budget switch (nfes <= schedule_max_fes / 2 = 50,000 at generation
+// start) is never passed: every generation of the run is a first-half one
+// (under the run's own plan the switch is at generation 68, spec E §8 check 3).
+inline std::vector<int> cec2017_schedule_sizes_at_10000() {
+    const std::pair<int, int> runs[] = {{100, 5}, {99, 10}, {98, 11}, {97, 11}, {96, 10}, {95, 11},
+                                        {94, 11}, {93, 12}, {92, 11}, {91, 11}, {90, 2}};
+    std::vector<int> sizes;
+    for (const auto& [size, count] : runs) sizes.insert(sizes.end(), static_cast<std::size_t>(count), size);
+    return sizes;  // 105 generations; the last one is truncated
 }
 
 inline double median(std::vector<double> v) {

@@ -15,8 +15,8 @@ set style boxplot outliers pointtype 7
 set pointsize 0.6
 set style fill solid 0.3 border -1
 set boxwidth 0.6
-set xrange [0.4:14.6]
-set xtics ('SiMIDCS' 1, 'DCS' 2, 'DCS-reference' 3, 'LSHADE_cnEpSin' 4, 'LSHADE_SPACMA' 5, 'AROA' 6, 'EO' 7, 'AHA' 8, 'EEFO' 9, 'GKSO' 10, 'MSA' 11, 'LSHADE' 12, 'GKSO-100-iterations-cut' 13, 'GKSO-100-iterations' 14) rotate by -30 noenhanced
+set xrange [0.4:17.600000000000001]
+set xtics ('SiMIDCS' 1, 'DCS' 2, 'DCS-reference' 3, 'LSHADE_cnEpSin' 4, 'LSHADE_SPACMA' 5, 'AROA' 6, 'EO' 7, 'AHA' 8, 'EEFO' 9, 'GKSO' 10, 'MSA' 11, 'LSHADE' 12, 'LSHADE_cnEpSin-cec2017-schedule' 13, 'LSHADE_cnEpSin-cec2017-code' 14, 'LSHADE_SPACMA-cec2017-schedule' 15, 'GKSO-100-iterations-cut' 16, 'GKSO-100-iterations' 17) rotate by -30 noenhanced
 unset key
 if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
     set terminal pngcairo size 1000,650 font ',11'
@@ -24,7 +24,7 @@ if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
     set terminal png size 1000,650
 }
 set output outbase.'.png'
-plot for [i=1:14] 'boxplot_F9_D10.dat' using (i):(clip(column(i))) lc i
+plot for [i=1:17] 'boxplot_F9_D10.dat' using (i):(clip(column(i))) lc i
 set terminal svg size 1000,650 dynamic font ',11'
 set output outbase.'.svg'
 replot

@@ -30,8 +30,11 @@ plot 'convergence_F2_D10.dat' index 0 using 1:(clip($2)) with linespoints lw 2 p
      'convergence_F2_D10.dat' index 9 using 1:(clip($2)) with linespoints lw 2 pt 10 dt 2 pi 2 title 'GKSO' noenhanced, \
      'convergence_F2_D10.dat' index 10 using 1:(clip($2)) with linespoints lw 2 pt 11 dt 2 pi 2 title 'MSA' noenhanced, \
      'convergence_F2_D10.dat' index 11 using 1:(clip($2)) with linespoints lw 2 pt 12 dt 2 pi 2 title 'LSHADE' noenhanced, \
-     'convergence_F2_D10.dat' index 12 using 1:(clip($2)) with linespoints lw 2 pt 13 dt 2 pi 2 title 'GKSO-100-iterations-cut' noenhanced, \
-     'convergence_F2_D10.dat' index 13 using 1:(clip($2)) with linespoints lw 2 pt 1 dt 2 pi 4 title 'GKSO-100-iterations' noenhanced
+     'convergence_F2_D10.dat' index 12 using 1:(clip($2)) with linespoints lw 2 pt 13 dt 2 pi 2 title 'LSHADE_cnEpSin-cec2017-schedule' noenhanced, \
+     'convergence_F2_D10.dat' index 13 using 1:(clip($2)) with linespoints lw 2 pt 1 dt 2 pi 2 title 'LSHADE_cnEpSin-cec2017-code' noenhanced, \
+     'convergence_F2_D10.dat' index 14 using 1:(clip($2)) with linespoints lw 2 pt 2 dt 2 pi 2 title 'LSHADE_SPACMA-cec2017-schedule' noenhanced, \
+     'convergence_F2_D10.dat' index 15 using 1:(clip($2)) with linespoints lw 2 pt 3 dt 2 pi 2 title 'GKSO-100-iterations-cut' noenhanced, \
+     'convergence_F2_D10.dat' index 16 using 1:(clip($2)) with linespoints lw 2 pt 4 dt 3 pi 4 title 'GKSO-100-iterations' noenhanced
 set terminal svg size 1000,650 dynamic font ',11'
 set output outbase.'.svg'
 replot
