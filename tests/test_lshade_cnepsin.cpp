@@ -125,18 +125,9 @@ TEST(CnEpSin, Cec2017ScheduleVariant) {
     const auto r = mh::test::run_shade<mh::LshadeCnEpSin>(
         "LSHADE_cnEpSin", {{"schedule_max_fes", "100000"}, {"gmax", "100"}}, p, 10000, 100, 21, &trace);
     EXPECT_EQ(r.used, 10000);
-    const auto s = mh::test::cec2017_schedule_sizes_at_10000();
-    ASSERT_EQ(s.size(), 105u);
-    ASSERT_EQ(p.batches.size(), 106u);  // initial population + 105 generations
-    EXPECT_EQ(p.batches[0], 100);
-    for (std::size_t g = 0; g + 1 < s.size(); ++g) EXPECT_EQ(p.batches[g + 1], s[g]) << "generation " << g + 1;
-    EXPECT_EQ(p.batches[105], 7);  // 9993 + 7 = 10,000
-    ASSERT_EQ(trace.size(), 104u);  // the truncated generation leaves no record
+    mh::test::expect_cec2017_schedule(p, trace);
     int config2 = 0;
     for (const auto& g : trace) {
-        const auto k = static_cast<std::size_t>(g.generation - 1);
-        EXPECT_EQ(g.size, s[k]);
-        EXPECT_EQ(g.size_end, s[k + 1]) << "generation " << g.generation;
         // No switch: every generation is a first-half one with a sinusoidal F.
         EXPECT_NE(g.config, 0) << "generation " << g.generation;
         if (g.config == 2) {
@@ -147,8 +138,6 @@ TEST(CnEpSin, Cec2017ScheduleVariant) {
         }
     }
     EXPECT_GT(config2, 0);
-    EXPECT_EQ(trace.back().nfes_before, 9903);
-    EXPECT_EQ(trace.back().size_end, 90);
     // The run's own plan (default) for comparison: switch at generation 68.
     GenerationTrace own;
     mh::test::run_shade<mh::LshadeCnEpSin>("LSHADE_cnEpSin", {{"gmax", "100"}}, p, 10000, 100, 21, &own);

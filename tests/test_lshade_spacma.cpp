@@ -167,22 +167,12 @@ TEST(LshadeSpacma, Cec2017ScheduleVariant) {
     const auto r =
         mh::test::run_shade<mh::LshadeSpacma>("LSHADE_SPACMA", {{"schedule_max_fes", "100000"}}, p, 10000, 100, 21, &trace);
     EXPECT_EQ(r.used, 10000);
-    const auto s = mh::test::cec2017_schedule_sizes_at_10000();
-    ASSERT_EQ(s.size(), 105u);
-    ASSERT_EQ(p.batches.size(), 106u);  // initial population + 105 generations
-    EXPECT_EQ(p.batches[0], 100);
-    for (std::size_t g = 0; g + 1 < s.size(); ++g) EXPECT_EQ(p.batches[g + 1], s[g]) << "generation " << g + 1;
-    EXPECT_EQ(p.batches[105], 7);  // 9993 + 7 = 10,000
-    ASSERT_EQ(trace.size(), 104u);  // the truncated generation leaves no record
+    mh::test::expect_cec2017_schedule(p, trace);
     for (const auto& g : trace) {
-        const auto k = static_cast<std::size_t>(g.generation - 1);
-        EXPECT_EQ(g.size, s[k]);
-        EXPECT_EQ(g.size_end, s[k + 1]) << "generation " << g.generation;
         // No switch: uniform F in [0.45, 0.55) in every generation.
         for (double f : g.f) EXPECT_TRUE(f >= 0.45 && f < 0.55) << "generation " << g.generation << ": " << f;
         EXPECT_EQ(g.archive_capacity_end, static_cast<int>(std::lround(1.4 * g.size_end)));
     }
-    EXPECT_EQ(trace.back().nfes_before, 9903);
     // The run's own plan (default) for comparison: the switch at generation 68
     // (first generation starting after 5,000 evaluations), adaptive F after it.
     GenerationTrace own;

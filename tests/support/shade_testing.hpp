@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "optimizers/optimizer.hpp"
 #include "optimizers/shade_common.hpp"
 #include "tests/support/test_problems.hpp"
@@ -99,6 +101,26 @@ inline std::vector<int> cec2017_schedule_sizes_at_10000() {
     std::vector<int> sizes;
     for (const auto& [size, count] : runs) sizes.insert(sizes.end(), static_cast<std::size_t>(count), size);
     return sizes;  // 105 generations; the last one is truncated
+}
+
+// A run of that variant against the schedule: the evaluated batches (the
+// initial population, 104 complete generations, 7 trials of the 105th) and the
+// size before and after every recorded (complete) generation.
+inline void expect_cec2017_schedule(const BatchRecordingSphere& p, const shade::GenerationTrace& trace) {
+    const auto s = cec2017_schedule_sizes_at_10000();
+    ASSERT_EQ(s.size(), 105u);
+    ASSERT_EQ(p.batches.size(), 106u);
+    EXPECT_EQ(p.batches[0], 100);
+    for (std::size_t g = 0; g + 1 < s.size(); ++g) EXPECT_EQ(p.batches[g + 1], s[g]) << "generation " << g + 1;
+    EXPECT_EQ(p.batches[105], 7);  // 9993 + 7 = 10,000
+    ASSERT_EQ(trace.size(), 104u);  // the truncated generation leaves no record
+    for (const auto& g : trace) {
+        const auto k = static_cast<std::size_t>(g.generation - 1);
+        EXPECT_EQ(g.size, s[k]) << "generation " << g.generation;
+        EXPECT_EQ(g.size_end, s[k + 1]) << "generation " << g.generation;
+    }
+    EXPECT_EQ(trace.back().nfes_before, 9903);
+    EXPECT_EQ(trace.back().size_end, 90);
 }
 
 inline double median(std::vector<double> v) {
