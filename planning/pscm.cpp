@@ -161,6 +161,7 @@ SimulationResult Pscm::run(std::vector<ScriptedAgent> scripted, const std::vecto
         Vec3 pos, next;
         Status status = Status::Active;
         std::unique_ptr<Optimizer> opt;
+        std::size_t progress = 0;  // guided: the route point nearest to the UAV
     };
     SimulationResult res;
     res.planned.resize(planned.size());
@@ -222,6 +223,11 @@ SimulationResult Pscm::run(std::vector<ScriptedAgent> scripted, const std::vecto
             c.start = u.start;
             c.target = target_at(u, t + 1);
             if (u.target_agent >= 0) c.initial_target = target_at(u, 0);
+            if (u.route) {
+                c.initial_target = target_at(u, 0);  // D_ref of the mission
+                c.target = u.route->local_target(c.position, st[k].progress);
+                res.planned[k].aims.push_back(c.target);
+            }
             c.radius = u.radius;
             for (const auto& e : temps)
                 if (sees(u, *e.group)) c.temporary.push_back(e.obstacle);

@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,6 +38,7 @@
 #include "planning/dgm.hpp"
 #include "planning/interference.hpp"
 #include "planning/obstacles.hpp"
+#include "planning/route.hpp"
 #include "planning/scenario.hpp"
 #include "planning/uav_model.hpp"
 
@@ -79,6 +81,11 @@ struct PlannedAgent {
     double target_radius = 10;
     bool target_inclusive = false;   // REACHED when distance < r (false) or <= r (true, the capture)
     int time_limit = 100;            // T_lim
+    // Global guidance (planning/route.hpp): if set, every local plan aims at
+    // route->local_target(P) instead of the target (C1 against it, D_ref still
+    // from the target); the target and the REACHED test stay the target's.
+    // Shared read-only: one route per (mission, start).
+    std::shared_ptr<const Route> route;
 };
 
 struct PscmOptions {
@@ -110,6 +117,7 @@ struct FlightResult {
     std::string offender;            // "obstacle:9", "uav:I.3", "cell:235,154"; empty otherwise
     std::vector<Vec3> waypoints;     // waypoint 0 = start
     std::vector<StepLog> log;        // log[k]: the step that ended at waypoint k + 1
+    std::vector<Vec3> aims;          // guided flights: aims[k] = the local target of step k (empty otherwise)
     double length = 0;               // flown length
     double final_distance = 0;       // |last waypoint - target|
     // Minimum clearances over the flight (kNoClearance where nothing was near):
