@@ -36,6 +36,22 @@ void RouteParams::validate() const {
     if (!(std::isfinite(look_ahead) && look_ahead > 0)) bad("look_ahead", look_ahead, "must be finite and > 0");
 }
 
+RouteParams route_params(const World& w, const CostParams& cost, RouteParams p) {
+    const ScenarioParams& s = w.params;
+    p.altitude = s.altitude;
+    p.h_safe = cost.h_safe;
+    p.radius = s.radius;
+    p.r_safe = cost.r_safe;
+    p.ceiling = s.region.hi.z - s.radius;
+    if (p.clearance < 0) p.clearance = std::max(0, static_cast<int>(std::ceil(s.radius)) - s.dilation);
+    return p;
+}
+
+std::shared_ptr<const RouteMap> route_map(const World& w, const RouteParams& p) {
+    if (!w.planning) throw std::invalid_argument("guidance: the world has no planning DGM");
+    return std::make_shared<const RouteMap>(*w.planning, w.cylinders, w.params.region.lo, w.params.region.hi, p);
+}
+
 RouteMap::RouteMap(const Dgm& planning, std::span<const Cylinder> cylinders, Vec3 region_lo, Vec3 region_hi,
                    const RouteParams& params)
     : params_(params), nx_(planning.nx()), ny_(planning.ny()) {

@@ -47,6 +47,7 @@
 
 #include "planning/dgm.hpp"
 #include "planning/obstacles.hpp"
+#include "planning/scenario.hpp"
 #include "planning/uav_model.hpp"
 
 namespace mh::uav {
@@ -143,5 +144,15 @@ private:
     double horizontal_ = 0;
     RouteStats stats_;
 };
+
+// The parameters a world implies, with `base`'s own choices (climb,
+// climb_cost, climb_slope, z_margin, look_ahead, and clearance if >= 0): the
+// mission altitude, H_safe and R_safe of `cost`, the UAV radius, the ceiling
+// UBh - R, and for base.clearance < 0 clearance = max(0, ceil(R) - w_d) cells
+// (the planning DGM of Scenario 2 is already dilated by w_d = ceil(R) for the
+// UAV's radius; Scenario 1's is not dilated, w_d = 0, so the route adds R).
+RouteParams route_params(const World& w, const CostParams& cost, RouteParams base);
+// The route map of a world (its planning DGM, cylinders and region).
+std::shared_ptr<const RouteMap> route_map(const World& w, const RouteParams& p);
 
 }  // namespace mh::uav
