@@ -101,34 +101,43 @@ bool RouteMap::line_of_sight(Vec3 p, Vec3 q) const noexcept {
         const double d2 = point_segment_distance2({b.cx, b.cy, 0}, {p.x, p.y, 0}, {q.x, q.y, 0});
         if (!(d2 > b.r2)) return false;
     }
-    // Breakpoints: t where x or y crosses a whole number (a cell boundary).
-    std::vector<double> ts = {0.0, 1.0};
+    // Breakpoints: t in (0, 1) where x or y crosses a whole number (a cell
+    // boundary), merged in increasing t from the two monotone sequences, with
+    // t = 0 and t = 1. Each breakpoint's own cell and each open interval's cell
+    // (the cells H(ceil x, ceil y) takes along the segment) must be clear.
     const double dx = q.x - p.x, dy = q.y - p.y;
-    auto crossings = [&](double a, double d) {
-        if (d == 0) return;
-        const double lo = std::min(a, a + d), hi = std::max(a, a + d);
-        for (double c = std::ceil(lo); c <= hi; c += 1.0) {
-            const double t = (c - a) / d;
-            if (t > 0 && t < 1) ts.push_back(t);
-        }
-    };
-    crossings(p.x, dx);
-    crossings(p.y, dy);
-    std::sort(ts.begin(), ts.end());
     auto at = [&](double t) { return Vec3{p.x + t * dx, p.y + t * dy, p.z + t * (q.z - p.z)}; };
     auto clear = [&](Vec3 c, double z) {
         const int i = cell_index(c.x, nx_), j = cell_index(c.y, ny_);
         return z > floor_[index(i, j)];
     };
-    for (std::size_t k = 0; k < ts.size(); ++k) {
-        const Vec3 a = at(ts[k]);
-        if (!clear(a, a.z)) return false;  // the cell of the breakpoint itself
-        if (k + 1 < ts.size() && ts[k + 1] > ts[k]) {
-            const Vec3 b = at(ts[k + 1]);
-            if (!clear(at(0.5 * (ts[k] + ts[k + 1])), std::min(a.z, b.z))) return false;
-        }
+    // The crossings of one axis: c = first, first + step, ... while inside (0, 1).
+    struct Axis {
+        double a, d, c, step;
+        double t() const { return d == 0 ? 2.0 : (c - a) / d; }
+    };
+    auto axis = [](double a, double d) {
+        Axis ax{a, d, 0, d > 0 ? 1.0 : -1.0};
+        if (d > 0) ax.c = std::floor(a) + 1;          // first whole number above a
+        else if (d < 0) ax.c = std::ceil(a) - 1;      // first whole number below a
+        return ax;
+    };
+    Axis ax = axis(p.x, dx), ay = axis(p.y, dy);
+    double t0 = 0;
+    Vec3 a = p;
+    if (!clear(a, a.z)) return false;
+    for (;;) {
+        double t1 = std::min({ax.t(), ay.t(), 1.0});
+        if (!(t1 > t0)) t1 = t0;  // a crossing at t0 itself (a corner): no open interval
+        const Vec3 b = at(t1);
+        if (t1 > t0 && !clear(at(0.5 * (t0 + t1)), std::min(a.z, b.z))) return false;
+        if (!clear(b, b.z)) return false;
+        if (t1 >= 1.0) return true;
+        if (ax.t() <= t1) ax.c += ax.step;
+        if (ay.t() <= t1) ay.c += ay.step;
+        t0 = t1;
+        a = b;
     }
-    return true;
 }
 
 Route::Route(std::shared_ptr<const RouteMap> map, Vec3 start, Vec3 target) : map_(std::move(map)) {
