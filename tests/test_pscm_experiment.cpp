@@ -370,7 +370,7 @@ TEST(UavExperiment, StudyErrorsNameTheField) {
 TEST(UavExperiment, CommittedStudyFilesParse) {
     for (const char* f : {"uav_scenario1.json", "uav_scenario2.json", "uav_pursuit.json", "uav_smoke.json",
                           "uav_scenario1_rc.json", "uav_scenario2_rc.json", "uav_scenario2_disc.json",
-                          "uav_scenario1_alpha.json"}) {
+                          "uav_scenario1_alpha.json", "uav_scenario1_guided.json", "uav_scenario2_guided.json"}) {
         const UavStudy s = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "studies" / f);
         EXPECT_FALSE(s.algorithms.empty()) << f;
     }
@@ -387,6 +387,79 @@ TEST(UavExperiment, CommittedStudyFilesParse) {
     const UavStudy s1 = load_uav_study(fs::path(mh::test::source_dir()) / "experiments" / "studies" / "uav_scenario1.json");
     EXPECT_EQ(s1.algorithms.size(), 8u);
     EXPECT_EQ(s1.uavs_per_mission, 30);
+}
+
+TEST(UavExperiment, GuidanceField) {
+    const nlohmann::json j = {{"kind", "uav-scenario"}, {"scenario", "scenario2"}, {"algorithms", {"SiMIDCS"}}};
+    const UavStudy plain = uav_study_from_json(j, "f.json");
+    EXPECT_EQ(plain.guidance, "none");
+    EXPECT_FALSE(plain.document.contains("guidance"));  // the resume identity of unguided studies is unchanged
+    auto k = j;
+    k["guidance"] = "none";
+    EXPECT_EQ(uav_study_from_json(k, "f.json").document, plain.document);
+    k["guidance"] = "grid";
+    const UavStudy g = uav_study_from_json(k, "f.json");
+    EXPECT_EQ(g.guidance, "grid");
+    EXPECT_EQ(g.document["guidance"]["method"], "grid");
+    EXPECT_EQ(g.document["guidance"]["look_ahead"], 50.0);
+    EXPECT_EQ(g.document["guidance"]["climb"], false);
+    EXPECT_FALSE(g.document["guidance"].contains("clearance"));  // the world's default
+    // The world's parameters: Scenario 2's planning DGM is dilated by ceil(R) already.
+    const World w2 = build_world(ScenarioId::Urban);
+    const RouteParams p2 = route_params(w2, w2.params.cost, g.guidance_params);
+    EXPECT_EQ(p2.clearance, 0);
+    EXPECT_EQ(p2.altitude, 40);
+    EXPECT_EQ(p2.ceiling, 115);
+    EXPECT_EQ(route_params(build_world(ScenarioId::Field), scenario_params(ScenarioId::Field).cost, g.guidance_params).clearance, 3);
+    k["guidance"] = {{"look_ahead", 80}, {"clearance", 2}, {"climb", true}};
+    const UavStudy o = uav_study_from_json(k, "f.json");
+    EXPECT_EQ(o.guidance, "grid");
+    EXPECT_EQ(o.guidance_params.look_ahead, 80);
+    EXPECT_EQ(o.guidance_params.clearance, 2);
+    EXPECT_TRUE(o.guidance_params.climb);
+    EXPECT_EQ(uav_study_from_json(o.document, "again").document, o.document);  // the normalised form reads back
+    auto msg = [](const nlohmann::json& x) {
+        try {
+            uav_study_from_json(x, "f.json");
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    k["guidance"] = "astar";
+    EXPECT_NE(msg(k).find("field 'guidance': 'astar' is not one of none, grid"), std::string::npos) << msg(k);
+    k["guidance"] = {{"look_ahed", 50}};
+    EXPECT_NE(msg(k).find("field 'guidance.look_ahed': unknown field"), std::string::npos) << msg(k);
+    k["guidance"] = {{"look_ahead", -5}};
+    EXPECT_NE(msg(k).find("look_ahead = -5"), std::string::npos) << msg(k);
+    k["guidance"] = {{"clearance", 1.5}};
+    EXPECT_NE(msg(k).find("field 'guidance.clearance'"), std::string::npos) << msg(k);
+    nlohmann::json pursuit = {{"kind", "uav-pursuit"}, {"algorithms", {"SiMIDCS"}}, {"guidance", "grid"}};
+    EXPECT_NE(msg(pursuit).find("field 'guidance': unknown field"), std::string::npos) << msg(pursuit);
+}
+
+TEST(UavExperiment, GuidedRecordsCarryTheirLocalTargets) {
+    const World w = build_world(ScenarioId::Field);
+    PscmOptions o;
+    o.optimizer = "RandomSearch";
+    o.base_seed = 7;
+    o.cost = w.params.cost;
+    const Mission m = missions(ScenarioId::Field)[2];
+    const auto route = std::make_shared<const Route>(
+        route_map(w, route_params(w, w.params.cost, default_guidance_params())), m.start, m.end);
+    FlightRecord r{"RandomSearch", 7, 0.5, run_test_uav(w, interference_agents(w), o, 3, route)};
+    EXPECT_EQ(r.flight.status, Status::Reached);
+    ASSERT_EQ(r.flight.aims.size(), static_cast<std::size_t>(r.flight.steps));
+    EXPECT_TRUE(r.flight.aims.back() == m.end);
+    const nlohmann::json j = flight_to_json(r);
+    ASSERT_TRUE(j.contains("aims"));
+    const FlightRecord back = flight_from_json(nlohmann::json::parse(j.dump()));
+    ASSERT_EQ(back.flight.aims.size(), r.flight.aims.size());
+    for (std::size_t k = 0; k < r.flight.aims.size(); ++k) EXPECT_TRUE(back.flight.aims[k] == r.flight.aims[k]);
+    // Unguided records have no "aims".
+    FlightRecord plain{"RandomSearch", 7, 0.5, run_test_uav(w, interference_agents(w), o, 3)};
+    EXPECT_FALSE(flight_to_json(plain).contains("aims"));
+    EXPECT_TRUE(plain.flight.aims.empty());
 }
 
 TEST(UavPursuit, PassCriteria) {

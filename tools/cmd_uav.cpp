@@ -1,6 +1,7 @@
 // `mhbench uav run FILE --out DIR [--threads N]`: the UAV experiments
 // (experiments/uav/uav_experiment.hpp; docs/uav-planner.md).
 // `mhbench uav figures DIR [--out FIGDIR]`: their figures (experiments/uav/uav_figures.hpp).
+// `mhbench uav steps DIR`: why steps were shorter than l_max (experiments/uav/uav_steps.hpp).
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include "experiments/harness/runner.hpp"
 #include "experiments/uav/uav_experiment.hpp"
 #include "experiments/uav/uav_figures.hpp"
+#include "experiments/uav/uav_steps.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -68,6 +70,17 @@ void setup(CLI::App& app) {
             if (f.no_gnuplot == false && !r.gnuplot_found) return;
             throw std::runtime_error(r.message);
         }
+    });
+
+    static std::string steps_dir;
+    static double short_below = 9.9;
+    auto* steps = uav->add_subcommand("steps", "Replay a scenario run's steps: which cost terms made steps shorter than l_max");
+    steps->add_option("dir", steps_dir, "Output directory of `mhbench uav run` (uav_study.json, flights.jsonl)")->required();
+    steps->add_option("--short-below", short_below, "A step is short below this length (m; default 9.9)")->check(CLI::PositiveNumber);
+    steps->callback([] {
+        const auto r = mh::uav::replay_steps(steps_dir, short_below);
+        std::printf("%s", mh::uav::step_replay_markdown(r, short_below).c_str());
+        if (r.mismatches > 0) throw std::runtime_error(fmt::format("{} replayed costs differ from the log", r.mismatches));
     });
 }
 

@@ -71,7 +71,61 @@ std::string get_string(const json& j, const Source& source, const char* field, c
     return j[field].get<std::string>();
 }
 
+double get_number(const json& j, const Source& source, const std::string& field, const char* key, double def) {
+    if (!j.contains(key)) return def;
+    if (!j[key].is_number()) bad(source, field, "must be a number");
+    return j[key].get<double>();
+}
+
+// "guidance": "none" | "grid" | {"method": "grid", "look_ahead": .., "climb": .., ...}.
+void parse_guidance(const json& g, const Source& source, UavStudy& s) {
+    static const std::set<std::string> keys = {"method", "look_ahead", "climb", "climb_cost", "climb_slope", "z_margin",
+                                               "clearance"};
+    RouteParams& p = s.guidance_params;
+    if (g.is_string()) {
+        s.guidance = g.get<std::string>();
+    } else if (g.is_object()) {
+        for (const auto& [k, v] : g.items())
+            if (!keys.count(k)) bad(source, "guidance." + k, "unknown field (method, look_ahead, climb, climb_cost, climb_slope, z_margin, clearance)");
+        s.guidance = "grid";
+        if (g.contains("method")) {
+            if (!g["method"].is_string()) bad(source, "guidance.method", "must be a string");
+            s.guidance = g["method"].get<std::string>();
+        }
+        p.look_ahead = get_number(g, source, "guidance.look_ahead", "look_ahead", p.look_ahead);
+        p.climb_cost = get_number(g, source, "guidance.climb_cost", "climb_cost", p.climb_cost);
+        p.climb_slope = get_number(g, source, "guidance.climb_slope", "climb_slope", p.climb_slope);
+        p.z_margin = get_number(g, source, "guidance.z_margin", "z_margin", p.z_margin);
+        if (g.contains("climb")) {
+            if (!g["climb"].is_boolean()) bad(source, "guidance.climb", "must be true or false");
+            p.climb = g["climb"].get<bool>();
+        }
+        if (g.contains("clearance")) {
+            if (!g["clearance"].is_number_integer() || g["clearance"].get<long long>() < 0 || g["clearance"].get<long long>() > 100)
+                bad(source, "guidance.clearance", "must be a whole number of cells in [0, 100]");
+            p.clearance = g["clearance"].get<int>();
+        }
+    } else {
+        bad(source, "guidance", "must be \"none\", \"grid\" or an object {\"method\": \"grid\", ...}");
+    }
+    if (s.guidance != "none" && s.guidance != "grid")
+        bad(source, "guidance", fmt::format("'{}' is not one of none, grid", s.guidance));
+    RouteParams check = p;
+    if (check.clearance < 0) check.clearance = 0;
+    try {
+        check.validate();
+    } catch (const std::invalid_argument& e) {
+        bad(source, "guidance", e.what());
+    }
+}
+
 }  // namespace
+
+RouteParams default_guidance_params() {
+    RouteParams p;
+    p.clearance = -1;  // the world's: max(0, ceil(R) - w_d)
+    return p;
+}
 
 UavStudy uav_study_from_json(const json& j, const std::string& source_name, const analysis::JsonLineMap* lines) {
     if (!j.is_object()) throw std::invalid_argument(source_name + ": a UAV study must be a JSON object");
@@ -84,7 +138,8 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
     static const std::set<std::string> common = {"kind", "name", "algorithms", "profile", "population", "evaluations",
                                                  "run_index", "trajectories", "dump_terrain", "fail_out_of_bounds",
                                                  "paper_tables", "description", "cost"};
-    static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions", "dilation_window"};
+    static const std::set<std::string> scenario_only = {"scenario", "uavs_per_mission", "missions", "dilation_window",
+                                                        "guidance"};
     for (const auto& [k, v] : j.items()) {
         if (common.count(k)) continue;
         if (s.kind == "uav-scenario" && scenario_only.count(k)) continue;
@@ -113,6 +168,7 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
         } catch (const std::exception& e) {
             bad(source, "dilation_window", e.what());
         }
+        if (j.contains("guidance")) parse_guidance(j["guidance"], source, s);
     } else {
         s.scenario = ScenarioId::Pursuit;
         s.uavs_per_mission = 0;
@@ -205,6 +261,12 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
     d["uavs_per_mission"] = s.uavs_per_mission;
     d["missions"] = s.missions;
     if (s.kind == "uav-scenario") d["dilation_window"] = std::string(to_string(s.dilation_window));
+    if (s.guidance != "none") {  // unguided studies keep the document (the resume identity) they always had
+        const RouteParams& g = s.guidance_params;
+        d["guidance"] = {{"method", s.guidance},         {"look_ahead", g.look_ahead}, {"climb", g.climb},
+                         {"climb_cost", g.climb_cost},   {"climb_slope", g.climb_slope}, {"z_margin", g.z_margin}};
+        if (g.clearance >= 0) d["guidance"]["clearance"] = g.clearance;
+    }
     d["profile"] = std::string(to_string(s.profile));
     if (!s.cost.empty()) d["cost"] = s.cost;
     d["population"] = s.population;
@@ -363,6 +425,11 @@ json flight_to_json(const FlightRecord& r) {
         l.push_back({s.decision.l, s.decision.theta, s.decision.phi, s.terms.c1, s.terms.c2, s.terms.c3, s.terms.c4,
                      s.terms.c5, s.terms.c6, s.terms.total, s.fes, s.visible_obstacles});
     j["plans"] = std::move(l);
+    if (!f.aims.empty()) {  // guided flights only: unguided records stay as they were
+        json a = json::array();
+        for (const auto& p : f.aims) a.push_back({p.x, p.y, p.z});
+        j["aims"] = std::move(a);
+    }
     return j;
 }
 
@@ -396,8 +463,11 @@ FlightRecord flight_from_json(const json& j) {
             s.visible_obstacles = p.at(11).get<int>();
             f.log.push_back(s);
         }
-        if (f.waypoints.size() != static_cast<std::size_t>(f.steps) + 1 || f.log.size() != static_cast<std::size_t>(f.steps))
-            throw std::invalid_argument("waypoint or plan count does not match steps");
+        if (j.contains("aims"))
+            for (const auto& p : j.at("aims")) f.aims.push_back({p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()});
+        if (f.waypoints.size() != static_cast<std::size_t>(f.steps) + 1 || f.log.size() != static_cast<std::size_t>(f.steps) ||
+            (!f.aims.empty() && f.aims.size() != static_cast<std::size_t>(f.steps)))
+            throw std::invalid_argument("waypoint, plan or aim count does not match steps");
         return r;
     } catch (const json::exception& e) {
         throw std::invalid_argument(std::string("bad flight record: ") + e.what());
@@ -520,10 +590,31 @@ PursuitSetup pursuit_setup(const World& w) {
     return p;
 }
 
-FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& interference, const PscmOptions& o, int id) {
+FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& interference, const PscmOptions& o, int id,
+                          std::shared_ptr<const Route> route) {
     const Pscm pscm(w, o);
-    SimulationResult r = pscm.run(interference, {test_agent(w, id)});
+    PlannedAgent a = test_agent(w, id);
+    a.route = std::move(route);
+    SimulationResult r = pscm.run(interference, {a});
     return std::move(r.planned[0]);
+}
+
+StudyRoutes study_routes(const UavStudy& s, const World& w) {
+    StudyRoutes out;
+    if (s.guidance == "none" || s.kind != "uav-scenario") return out;
+    const auto map = route_map(w, route_params(w, w.params.cost, s.guidance_params));
+    const auto ms = missions(w.params.id);
+    for (int m : s.missions) {
+        const Mission& mi = ms.at(static_cast<std::size_t>(m - 1));
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            out.by_mission[m] = std::make_shared<const Route>(map, mi.start, mi.end);
+        } catch (const RouteError& e) {
+            throw RouteError(fmt::format("{}: mission {}: {}", s.source.empty() ? s.name : s.source, m, e.what()));
+        }
+        out.seconds[m] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return out;
 }
 
 namespace {
@@ -613,6 +704,8 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
     sum.flights_skipped = static_cast<int>(
         std::count_if(tasks.begin(), tasks.end(), [&](const FlightTask& t) { return done.count(t.key) > 0; }));
     const std::vector<ScriptedAgent> interference = interference_agents(w);
+    // Guidance: one route per mission, searched once and shared read-only by its test UAVs.
+    const StudyRoutes routes = pending.empty() ? StudyRoutes{} : study_routes(study, w);
     {
         LogWriter log(log_file);
         std::mutex err_mutex;
@@ -645,7 +738,9 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                     FlightRecord rec;
                     rec.algorithm = alg.label;
                     rec.seed = o.base_seed;
-                    rec.flight = run_test_uav(w, interference, o, t.uav);
+                    const auto route = routes.by_mission.find((t.uav - 1) % 4 + 1);
+                    rec.flight = run_test_uav(w, interference, o, t.uav,
+                                              route == routes.by_mission.end() ? nullptr : route->second);
                     rec.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
                     line = flight_to_json(rec);
                     what = fmt::format("{} T.{}: {} after {} steps", alg.label, t.uav, to_string(rec.flight.status),
@@ -706,6 +801,11 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                    {"flights_skipped", sum.flights_skipped},
                    {"threads", options.threads > 0 ? options.threads : omp_get_max_threads()},
                    {"wall_seconds", sum.wall_seconds}};
+    if (!routes.seconds.empty()) {
+        json rs = json::object();
+        for (const auto& [m, secs] : routes.seconds) rs[std::to_string(m)] = secs;
+        timing["route_search_seconds"] = rs;
+    }
     // A rerun that flew nothing (outputs rebuilt from the log) keeps the timing of the run that flew.
     if (sum.flights_run > 0 || !fs::exists(options.out / "timing.json"))
         write_file_atomic(options.out / "timing.json", timing.dump(2) + "\n");

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 
 #include "experiments/io/json_input.hpp"
 #include "planning/pscm.hpp"
+#include "planning/route.hpp"
 #include "planning/scenario.hpp"
 
 namespace mh::uav {
@@ -33,6 +35,10 @@ struct UavAlgorithm {
     std::string name;   // registered optimizer
     std::map<std::string, std::string> params;
 };
+
+// The study's route parameters before the world fills in altitude, radius,
+// H_safe, R_safe and ceiling: look-ahead 50, level routes, clearance from the world.
+RouteParams default_guidance_params();
 
 struct UavStudy {
     std::string kind;   // "uav-scenario" or "uav-pursuit"
@@ -46,6 +52,12 @@ struct UavStudy {
     // Evaluator constants that differ from Table P (study field "cost", e.g.
     // {"alpha": 0.0467} for spec 11.5's alternative C3 scale); name -> value.
     std::map<std::string, double> cost;
+    // Global guidance (docs/uav-planner.md, "Guidance"): "none" (the spec's
+    // planner, the default) or "grid" (an A* route per mission on the planning
+    // DGM; every local plan aims at a local target on it). The route
+    // parameters' clearance < 0 means the world's default.
+    std::string guidance = "none";
+    RouteParams guidance_params = default_guidance_params();
     int population = 30;
     long long evaluations = 900;
     int run_index = 0;
@@ -73,6 +85,15 @@ std::uint64_t uav_base_seed(const std::string& algorithm, const std::string& sce
 // overrides and profile applied. Throws std::invalid_argument for an unknown
 // name or an invalid value.
 CostParams study_cost(const UavStudy& s, CostParams base);
+
+// The guidance routes of a study, one per mission flown (empty when unguided),
+// shared read-only by every test UAV of the mission. Throws RouteError naming
+// the study and the mission when a target is unreachable.
+struct StudyRoutes {
+    std::map<int, std::shared_ptr<const Route>> by_mission;
+    std::map<int, double> seconds;  // search time per mission (timing.json)
+};
+StudyRoutes study_routes(const UavStudy& s, const World& w);
 
 // Test UAV ids of the study: mission i gets i, i + 4, ..., the first n of them.
 std::vector<int> test_uav_ids(const UavStudy& s);

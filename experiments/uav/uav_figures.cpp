@@ -257,7 +257,25 @@ struct ScenarioContext {
     std::vector<Cylinder> cylinders;
     const TrajectoryData* data = nullptr;
     std::string source;  // trajectories.csv path, for errors
+    std::map<int, std::vector<Vec3>> routes;  // guided runs: routes.csv, per mission
 };
+
+// routes.csv of a guided run (columns scenario, mission, k, x, y, z; the rows
+// of a mission consecutive with k = 0, 1, ...).
+std::map<int, std::vector<Vec3>> parse_routes(std::string_view content, const std::string& name) {
+    CsvReader in(content, name);
+    const std::size_t c_m = in.column("mission"), c_k = in.column("k"), c_x = in.column("x"), c_y = in.column("y"),
+                      c_z = in.column("z");
+    std::map<int, std::vector<Vec3>> out;
+    while (in.next()) {
+        const int m = in.integer(c_m), k = in.integer(c_k);
+        auto& r = out[m];
+        if (static_cast<std::size_t>(k) != r.size())
+            throw FigureInputError(fmt::format("{}: k = {} of mission {}, expected k = {}", in.where(c_k), k, m, r.size()));
+        r.push_back({in.number(c_x), in.number(c_y), in.number(c_z)});
+    }
+    return out;
+}
 
 std::vector<const Track*> planned_of(const TrajectoryData& d, const std::string& alg) {
     std::vector<const Track*> out;
@@ -291,7 +309,16 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
     std::vector<std::string> curves;
     for (const Track* t : paths) curves.push_back(path_curve_xy(*t, t->mission));
     const int i_paths = dat.add("planned paths; columns: x, y, mission (1 red, 2 green, 3 yellow, 4 purple)", curves);
-    int i_trails = -1, i_cyl = -1;
+    int i_trails = -1, i_cyl = -1, i_routes = -1;
+    if (!c.routes.empty()) {
+        curves.clear();
+        for (const auto& [m, pts] : c.routes) {
+            std::string s;
+            for (const Vec3& p : pts) s += fmt::format("{} {} {}\n", num(p.x, 4), num(p.y, 4), m);
+            curves.push_back(s);
+        }
+        i_routes = dat.add("guidance routes (routes.csv); columns: x, y, mission", curves);
+    }
     if (!trails.empty()) {
         curves.clear();
         for (const Track* t : trails) curves.push_back(path_curve_xy(*t, 0));
@@ -310,9 +337,10 @@ FigureFiles top_view(const ScenarioContext& c, const std::string& name, const st
     f.data = dat.text();
 
     const std::string d = gp_quote(name + ".dat");
-    std::string plot = fmt::format("plot 'terrain.dat' matrix using {} with image notitle, \\\n"
-                                   "     {} index {} using 1:2:3 with lines lc variable lw 0.8 notitle",
-                                   terrain_using(c.terrain_step), d, i_paths);
+    std::string plot = fmt::format("plot 'terrain.dat' matrix using {} with image notitle, \\\n", terrain_using(c.terrain_step));
+    if (i_routes >= 0)  // under the flown paths
+        plot += fmt::format("     {} index {} using 1:2 with lines lc rgb '#000000' lw 3 dt 1 title 'guidance routes', \\\n", d, i_routes);
+    plot += fmt::format("     {} index {} using 1:2:3 with lines lc variable lw 0.8 notitle", d, i_paths);
     if (i_trails >= 0) plot += fmt::format(", \\\n     {} index {} using 1:2 with lines lc rgb '#202020' dt 2 lw 1 title 'interference UAVs'", d, i_trails);
     if (i_cyl >= 0)
         plot += fmt::format(", \\\n     {} index {} using 1:2:3 with circles lc rgb '#1f3a93' fs transparent solid 0.35 border lc rgb '#1f3a93' title 'obstacles'", d, i_cyl);
@@ -840,7 +868,9 @@ analysis::FigureResult write_uav_figures(const fs::path& results_dir, const fs::
     std::vector<FigureFiles> figures;
     if (scenario == "scenario1" || scenario == "scenario2") {
         const ScenarioId id = scenario == "scenario1" ? ScenarioId::Field : ScenarioId::Urban;
-        const ScenarioContext c = scenario_context(id, options);
+        ScenarioContext c = scenario_context(id, options);
+        if (const fs::path routes = results_dir / "routes.csv"; fs::exists(routes, ec))
+            c.routes = parse_routes(read_text(routes), routes.string());
         if (data) check_trajectories(c, *data, traj.string());
         if (mean) check_mean_paths(c, *mean, mean_file.string());
         const Terrain terrain = load_terrain(results_dir, id);

@@ -13,6 +13,7 @@
 
 #include "experiments/io/build_info.hpp"
 #include "experiments/io/output_files.hpp"
+#include "experiments/uav/uav_guidance_outputs.hpp"
 #include "optimizers/optimizer.hpp"
 #include "planning/terrain_field.hpp"
 #include "planning/terrain_io.hpp"
@@ -97,27 +98,36 @@ void summary_row(std::string& s, const std::string& scen, const FlightRecord& r)
 
 const std::string kTrajHeader =
     "scenario,algorithm,uav_id,kind,mission,t,x,y,z,l,theta,phi,C1,C2,C3,C4,C5,C6,cost,fes_used\n";
+// Guided studies add the local target of the step that ended at waypoint t.
+const std::string kTrajHeaderGuided =
+    "scenario,algorithm,uav_id,kind,mission,t,x,y,z,l,theta,phi,C1,C2,C3,C4,C5,C6,cost,fes_used,aim_x,aim_y,aim_z\n";
 
-void trajectory_rows(std::string& s, const std::string& scen, const FlightRecord& r) {
+void trajectory_rows(std::string& s, const std::string& scen, const FlightRecord& r, bool aims = false) {
     const FlightResult& f = r.flight;
     for (std::size_t k = 0; k < f.waypoints.size(); ++k) {
         const Vec3 p = f.waypoints[k];
         s += fmt::format("{},{},{},planned,{},{},{:.4f},{:.4f},{:.4f}", scen, r.algorithm, f.id, f.mission, k, p.x, p.y, p.z);
         if (k == 0) {
-            s += ",,,,,,,,,,,\n";
+            s += aims ? ",,,,,,,,,,,,,,\n" : ",,,,,,,,,,,\n";
         } else {
             const StepLog& l = f.log[k - 1];
-            s += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", l.decision.l,
+            s += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}", l.decision.l,
                              l.decision.theta, l.decision.phi, l.terms.c1, l.terms.c2, l.terms.c3, l.terms.c4, l.terms.c5,
                              l.terms.c6, l.terms.total, l.fes);
+            if (aims && k - 1 < f.aims.size())
+                s += fmt::format(",{:.4f},{:.4f},{:.4f}", f.aims[k - 1].x, f.aims[k - 1].y, f.aims[k - 1].z);
+            else if (aims)
+                s += ",,,";
+            s += "\n";
         }
     }
 }
 
-void scripted_rows(std::string& s, const std::string& scen, const ScriptedAgent& a, std::size_t points) {
+void scripted_rows(std::string& s, const std::string& scen, const ScriptedAgent& a, std::size_t points, bool aims = false) {
     for (std::size_t k = 0; k < std::min(points, a.path.size()); ++k) {
         const Vec3 p = a.path[k];
-        s += fmt::format("{},,{},scripted,0,{},{:.4f},{:.4f},{:.4f},,,,,,,,,,,\n", scen, a.label, k, p.x, p.y, p.z);
+        s += fmt::format("{},,{},scripted,0,{},{:.4f},{:.4f},{:.4f},,,,,,,,,,,{}\n", scen, a.label, k, p.x, p.y, p.z,
+                         aims ? ",,," : "");
     }
 }
 
@@ -251,23 +261,24 @@ std::vector<FlightRecord> sorted_flights(const UavStudy& study, const std::vecto
 
 std::string trajectories_text(const UavStudy& study, const World& w, const std::vector<FlightRecord>& flights) {
     const std::string scen = w.params.name;
-    std::string traj = kTrajHeader;
+    const bool guided = study.guidance != "none";
+    std::string traj = guided ? kTrajHeaderGuided : kTrajHeader;
     std::size_t longest = 0;
     bool any = false;
     for (const auto& r : flights) {
         if (wants_trajectories(study, r.algorithm)) {
-            trajectory_rows(traj, scen, r);
+            trajectory_rows(traj, scen, r, guided);
             any = true;
         }
         longest = std::max(longest, r.flight.waypoints.size());
     }
     if (!any) return {};
-    for (const auto& a : interference_agents(w)) scripted_rows(traj, scen, a, longest);
+    for (const auto& a : interference_agents(w)) scripted_rows(traj, scen, a, longest, guided);
     return traj;
 }
 
 void write_scenario(const UavStudy& study, const World& w, const std::vector<json>& records,
-                    const std::filesystem::path& out) {
+                    const std::filesystem::path& out, const StudyRoutes& routes) {
     const std::string scen = w.params.name;
     std::map<std::string, std::size_t> alg_index;
     for (std::size_t a = 0; a < study.algorithms.size(); ++a) alg_index[study.algorithms[a].label] = a;
@@ -528,6 +539,10 @@ void write_scenario(const UavStudy& study, const World& w, const std::vector<jso
             md += "\n";
         }
     }
+    if (study.guidance != "none") {
+        md += guidance_tables(study, w, routes, flights);
+        write_file_atomic(out / "routes.csv", routes_csv(scen, routes));
+    }
     write_file_atomic(out / "tables.md", md);
 }
 
@@ -611,7 +626,10 @@ std::string scenario_trajectories_csv(const UavStudy& study, const World& w, con
 
 void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<json>& records,
                        const std::filesystem::path& out) {
-    write_file_atomic(out / "manifest.json", manifest(study, w).dump(2) + "\n");
+    const StudyRoutes routes = study_routes(study, w);  // empty when unguided
+    json m = manifest(study, w);
+    if (study.guidance != "none") m["guidance"] = guidance_manifest(study, w, routes);
+    write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
     if (study.dump_terrain) {
         for (const auto& [dgm, name] : {std::pair{w.physical.get(), "terrain_physical.dgm"},
                                         std::pair{w.planning.get(), "terrain_planning.dgm"}}) {
@@ -620,7 +638,7 @@ void write_uav_outputs(const UavStudy& study, const World& w, const std::vector<
         }
     }
     if (study.kind == "uav-pursuit") write_pursuit(study, w, records, out);
-    else write_scenario(study, w, records, out);
+    else write_scenario(study, w, records, out, routes);
 }
 
 }  // namespace mh::uav

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,8 +17,10 @@ namespace mh::uav {
 // The 15 interference UAVs of the world, scripted for T_lim steps.
 std::vector<ScriptedAgent> interference_agents(const World& w);
 
-// One test UAV (experiment mode) simulated alone with the interference UAVs.
-FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& interference, const PscmOptions& o, int id);
+// One test UAV (experiment mode) simulated alone with the interference UAVs,
+// guided by `route` when given.
+FlightResult run_test_uav(const World& w, const std::vector<ScriptedAgent>& interference, const PscmOptions& o, int id,
+                          std::shared_ptr<const Route> route = nullptr);
 
 // The pursuit of section 7: the evader (scripted, index 0) and pursuers 1..5.
 struct PursuitSetup {
