@@ -1,4 +1,6 @@
-// UAV figures through gnuplot (see uav_figures.hpp).
+// UAV figures through gnuplot (see uav_figures.hpp): the scenario figures and
+// write_uav_figures; inputs in uav_figure_inputs.cpp, pursuit figures in
+// uav_figures_pursuit.cpp, shared pieces in uav_figure_detail.hpp.
 #include "experiments/uav/uav_figures.hpp"
 
 #include <algorithm>
@@ -16,130 +18,18 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/io/output_files.hpp"
+#include "experiments/uav/uav_figure_detail.hpp"
 #include "planning/terrain_io.hpp"
 
 namespace mh::uav {
+
+using namespace figure_detail;
 
 using analysis::FigureFiles;
 using analysis::gp_quote;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw FigureInputError(fmt::format("{}: cannot open the file (needed for the UAV figures)", file.string()));
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string_view> split_csv(std::string_view line) {
-    std::vector<std::string_view> out;
-    while (true) {
-        const std::size_t comma = line.find(',');
-        out.push_back(line.substr(0, comma));
-        if (comma == std::string_view::npos) break;
-        line.remove_prefix(comma + 1);
-    }
-    return out;
-}
-
-// A CSV file read line by line: the header gives the column of each name.
-class CsvReader {
-public:
-    CsvReader(std::string_view content, std::string name) : rest_(content), name_(std::move(name)) {
-        if (!next_line()) throw FigureInputError(fmt::format("{}: empty file (no header line)", name_));
-        header_.assign(fields_.begin(), fields_.end());
-    }
-    std::size_t column(const std::string& col) const {
-        for (std::size_t i = 0; i < header_.size(); ++i)
-            if (header_[i] == col) return i;
-        throw FigureInputError(fmt::format("{}:1: the header has no column '{}'", name_, col));
-    }
-    // The next data line (blank lines are not allowed except at the end).
-    bool next() {
-        if (!next_line()) return false;
-        if (fields_.size() != header_.size())
-            throw FigureInputError(fmt::format("{}:{}: {} fields, the header has {}", name_, line_, fields_.size(), header_.size()));
-        return true;
-    }
-    std::string_view text(std::size_t col) const { return fields_[col]; }
-    double number(std::size_t col, bool allow_empty = false) const {
-        const std::string_view f = fields_[col];
-        if (f.empty() && allow_empty) return std::numeric_limits<double>::quiet_NaN();
-        double v = 0;
-        const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-        if (f.empty() || ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(v))
-            throw FigureInputError(fmt::format("{}:{}: field '{}': not a finite number: '{}'", name_, line_, header_[col], f));
-        return v;
-    }
-    int integer(std::size_t col) const {
-        const std::string_view f = fields_[col];
-        int v = 0;
-        const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-        if (f.empty() || ec != std::errc() || ptr != f.data() + f.size())
-            throw FigureInputError(fmt::format("{}:{}: field '{}': not an integer: '{}'", name_, line_, header_[col], f));
-        return v;
-    }
-    int line() const { return line_; }
-    const std::string& name() const { return name_; }
-    std::string where(std::size_t col) const { return fmt::format("{}:{}: field '{}'", name_, line_, header_[col]); }
-
-private:
-    bool next_line() {
-        while (!rest_.empty()) {
-            const std::size_t nl = rest_.find('\n');
-            std::string_view l = rest_.substr(0, nl);
-            rest_.remove_prefix(nl == std::string_view::npos ? rest_.size() : nl + 1);
-            ++line_;
-            if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-            if (l.empty()) {
-                if (rest_.find_first_not_of("\r\n") == std::string_view::npos) return false;
-                throw FigureInputError(fmt::format("{}:{}: blank line inside the table", name_, line_));
-            }
-            fields_ = split_csv(l);
-            return true;
-        }
-        return false;
-    }
-    std::string_view rest_;
-    std::string name_;
-    std::vector<std::string> header_;
-    std::vector<std::string_view> fields_;
-    int line_ = 0;
-};
-
-std::string num(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
-
-// The index blocks of a .dat file: blocks are separated by two blank lines,
-// the curves inside a block by one.
-class DatFile {
-public:
-    explicit DatFile(std::string head) : text_(std::move(head)) {}
-    int add(const std::string& what, const std::vector<std::string>& curves) {
-        if (blocks_ > 0) text_ += "\n\n";
-        text_ += fmt::format("# index {}: {}\n", blocks_, what);
-        for (std::size_t i = 0; i < curves.size(); ++i) {
-            if (i > 0) text_ += "\n";
-            text_ += curves[i];
-        }
-        return blocks_++;
-    }
-    const std::string& text() const { return text_; }
-
-private:
-    std::string text_;
-    int blocks_ = 0;
-};
-
-std::string script_head(const std::string& name, const std::string& what, bool svg) {
-    return fmt::format(
-        "# mhbench UAV figure: {}\n"
-        "# Regenerate from this directory: gnuplot {}.gp   (writes {}.png{})\n"
-        "reset  # (several scripts may run in one gnuplot)\n"
-        "if (!exists(\"outbase\")) outbase = {}\n"
-        "set datafile missing '?'\n",
-        what, name, name, svg ? fmt::format(" and {}.svg", name) : std::string(), gp_quote(name));
-}
 
 // Line types 1..4 are the mission colours (the .dat files give the mission in
 // a column read with `lc variable`).
@@ -159,18 +49,6 @@ std::optional<Mission> find_mission(const std::vector<Mission>& ms, int index) {
     for (const auto& m : ms)
         if (m.index == index) return m;
     return std::nullopt;
-}
-
-long long numeric_id(const std::string& id) {
-    long long v = 0;
-    const auto [ptr, ec] = std::from_chars(id.data(), id.data() + id.size(), v);
-    return (ec == std::errc() && ptr == id.data() + id.size()) ? v : std::numeric_limits<long long>::max();
-}
-
-std::string path_curve_xy(const Track& t, int colour_column) {
-    std::string s;
-    for (const auto& p : t.points) s += fmt::format("{} {} {}\n", num(p.x, 1), num(p.y, 1), colour_column);
-    return s;
 }
 
 struct Terrain {
@@ -260,30 +138,6 @@ struct ScenarioContext {
     std::map<int, std::vector<Vec3>> routes;  // guided runs: routes.csv, per mission
 };
 
-// routes.csv of a guided run (columns scenario, mission, k, x, y, z; the rows
-// of a mission consecutive with k = 0, 1, ...).
-std::map<int, std::vector<Vec3>> parse_routes(std::string_view content, const std::string& name) {
-    CsvReader in(content, name);
-    const std::size_t c_m = in.column("mission"), c_k = in.column("k"), c_x = in.column("x"), c_y = in.column("y"),
-                      c_z = in.column("z");
-    std::map<int, std::vector<Vec3>> out;
-    while (in.next()) {
-        const int m = in.integer(c_m), k = in.integer(c_k);
-        auto& r = out[m];
-        if (static_cast<std::size_t>(k) != r.size())
-            throw FigureInputError(fmt::format("{}: k = {} of mission {}, expected k = {}", in.where(c_k), k, m, r.size()));
-        r.push_back({in.number(c_x), in.number(c_y), in.number(c_z)});
-    }
-    return out;
-}
-
-std::vector<const Track*> planned_of(const TrajectoryData& d, const std::string& alg) {
-    std::vector<const Track*> out;
-    for (const auto& t : d.tracks)
-        if (t.planned && t.algorithm == alg) out.push_back(&t);
-    std::stable_sort(out.begin(), out.end(), [](const Track* a, const Track* b) { return numeric_id(a->uav_id) < numeric_id(b->uav_id); });
-    return out;
-}
 std::vector<const Track*> interference_of(const TrajectoryData& d) {
     std::vector<const Track*> out;
     for (const auto& t : d.tracks)
@@ -649,193 +503,7 @@ FigureFiles mean_paths_view(const ScenarioContext& c, const MeanPathData& data) 
     return f;
 }
 
-// Fig. 31: pursuers and evader, markers every 10 steps.
-FigureFiles pursuit_top(const TrajectoryData& data, const std::string& alg) {
-    FigureFiles f;
-    f.name = "pursuit_top_" + analysis::file_stem(alg);
-    const ScenarioParams p = scenario_params(ScenarioId::Pursuit);
-    const std::string title = fmt::format("pursuit, {}: pursuers and evader (markers every 10 steps)", alg);
-    DatFile dat(fmt::format("# mhbench: {}; positions in m\n", title));
-    const auto pursuers = planned_of(data, alg);
-    const Track* evader = nullptr;
-    for (const auto& t : data.tracks)
-        if (!t.planned && t.algorithm == alg) evader = &t;
-    std::vector<std::string> curves, marks;
-    std::string ends;
-    for (std::size_t k = 0; k < pursuers.size(); ++k) {
-        const int lt = static_cast<int>(k % 5) + 1;
-        curves.push_back(path_curve_xy(*pursuers[k], lt));
-        std::string m;
-        for (std::size_t t = 0; t < pursuers[k]->points.size(); t += 10)
-            m += fmt::format("{} {} {} {}\n", num(pursuers[k]->points[t].x, 2), num(pursuers[k]->points[t].y, 2), lt, t);
-        marks.push_back(m);
-        const Vec3 e = pursuers[k]->points.back();
-        ends += fmt::format("{} {} {} {}\n", num(e.x, 2), num(e.y, 2), lt, pursuers[k]->points.size() - 1);
-    }
-    const int i_paths = dat.add("pursuer paths; columns: x, y, pursuer (line type)", curves);
-    const int i_marks = dat.add("pursuers every 10 steps; columns: x, y, pursuer, t", marks);
-    const int i_ends = dat.add("pursuers' last positions; columns: x, y, pursuer, t", {ends});
-    int i_ev = -1, i_evm = -1;
-    if (evader) {
-        i_ev = dat.add("evader path; columns: x, y", {path_curve_xy(*evader, 0)});
-        std::string m;
-        for (std::size_t t = 0; t < evader->points.size(); t += 10)
-            m += fmt::format("{} {} {}\n", num(evader->points[t].x, 2), num(evader->points[t].y, 2), t);
-        i_evm = dat.add("evader every 10 steps; columns: x, y, t", {m});
-    }
-    f.data = dat.text();
-    const std::string d = gp_quote(f.name + ".dat");
-    std::string plot = fmt::format("plot {} index {} using 1:2:3 with lines lc variable lw 1.5 notitle, \\\n"
-                                   "     {} index {} using 1:2:({}):3 with circles lc variable lw 1 notitle, \\\n"
-                                   "     {} index {} using 1:2:3 with points pt 7 ps 1.4 lc variable notitle",
-                                   d, i_paths, d, i_marks, p.radius, d, i_ends);
-    if (evader)
-        plot += fmt::format(", \\\n     {} index {} using 1:2 with lines lc rgb '#000000' lw 1.5 title 'evader', \\\n"
-                            "     {} index {} using 1:2:({}) with circles lc rgb '#000000' lw 1 notitle, \\\n"
-                            "     {} index {} using 1:2:(sprintf('%d', $3)) with labels offset char 1.2,0.6 font ',9' notitle",
-                            d, i_ev, d, i_evm, p.radius, d, i_evm);
-    for (std::size_t k = 0; k < pursuers.size(); ++k)
-        plot += fmt::format(", \\\n     NaN with lines lt {} lw 2.5 title {} noenhanced", k % 5 + 1, gp_quote("pursuer " + pursuers[k]->uav_id));
-    plot += "\n";
-    std::string lts;
-    const char* colours[5] = {"#d62728", "#2ca02c", "#d4a900", "#8e44ad", "#1f77b4"};
-    for (int k = 0; k < 5; ++k) lts += fmt::format("set linetype {} lc rgb '{}' lw 1.2\n", k + 1, colours[k]);
-    f.script = script_head(f.name, title, true) + lts + fmt::format("set title {} noenhanced\n", gp_quote(title)) +
-               fmt::format("set size ratio -1\nset xrange [{}:{}]\nset yrange [{}:{}]\n", p.region.lo.x, p.region.hi.x, p.region.lo.y,
-                           p.region.hi.y) +
-               "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset grid\nset key outside right top vertical\n"
-               "# circles: the 15 m collision volumes every 10 steps (pursuers in colour, evader black, labelled with t)\n" +
-               analysis::script_outputs(plot, 1000, 800, true);
-    return f;
-}
-
-FigureFiles pursuit_min_distance(const std::vector<MinDistanceRow>& rows, const std::vector<std::string>& algs) {
-    FigureFiles f;
-    f.name = "pursuit_min_distance";
-    const ScenarioParams p = scenario_params(ScenarioId::Pursuit);
-    const std::string title = "pursuit: minimum pairwise distance of the pursuers still flying";
-    DatFile dat(fmt::format("# mhbench: {}; '?' = fewer than two pursuers flying\n", title));
-    std::string plot = "plot ";
-    int k = 0;
-    for (const auto& a : algs) {
-        std::string s;
-        for (const auto& r : rows)
-            if (r.algorithm == a) s += fmt::format("{} {}\n", r.t, std::isnan(r.distance) ? std::string("?") : num(r.distance, 4));
-        if (s.empty()) continue;
-        const int idx = dat.add(fmt::format("{}; columns: t, minimum distance (m)", a), {s});
-        plot += fmt::format("{}{} index {} using 1:2 with linespoints lw 1.5 pt {} ps 0.5 title {} noenhanced", k > 0 ? ", \\\n     " : "",
-                            gp_quote(f.name + ".dat"), idx, k % 13 + 1, gp_quote(a));
-        ++k;
-    }
-    plot += fmt::format(", \\\n     {} with lines lc rgb '#000000' dt 2 lw 1.5 title 'R + R = {}'\n", 2 * p.radius, 2 * p.radius);
-    f.data = dat.text();
-    f.script = script_head(f.name, title, true) + fmt::format("set title {} noenhanced\n", gp_quote(title)) +
-               "set xlabel 't (PSCM step)'\nset ylabel 'minimum pairwise distance (m)'\nset grid\nset yrange [0:*]\n"
-               "set key outside right top vertical\n" +
-               analysis::script_outputs(plot, 1000, 600, true);
-    return f;
-}
-
 }  // namespace
-
-std::vector<std::string> TrajectoryData::algorithms() const {
-    std::vector<std::string> out;
-    for (const auto& t : tracks)
-        if (t.planned && std::find(out.begin(), out.end(), t.algorithm) == out.end()) out.push_back(t.algorithm);
-    return out;
-}
-
-TrajectoryData parse_trajectories(std::string_view content, const std::string& name) {
-    CsvReader in(content, name);
-    const std::size_t c_sc = in.column("scenario"), c_alg = in.column("algorithm"), c_id = in.column("uav_id"), c_kind = in.column("kind"),
-                      c_mis = in.column("mission"), c_t = in.column("t"), c_x = in.column("x"), c_y = in.column("y"), c_z = in.column("z");
-    TrajectoryData d;
-    while (in.next()) {
-        const std::string sc(in.text(c_sc));
-        if (d.tracks.empty() && d.scenario.empty()) d.scenario = sc;
-        if (sc != d.scenario) throw FigureInputError(fmt::format("{}: '{}', the file began with '{}'", in.where(c_sc), sc, d.scenario));
-        const std::string_view kind = in.text(c_kind);
-        if (kind != "planned" && kind != "scripted")
-            throw FigureInputError(fmt::format("{}: '{}' is neither 'planned' nor 'scripted'", in.where(c_kind), kind));
-        const std::string alg(in.text(c_alg)), id(in.text(c_id));
-        if (id.empty()) throw FigureInputError(fmt::format("{}: empty", in.where(c_id)));
-        const int mission = in.integer(c_mis), t = in.integer(c_t);
-        const Vec3 p{in.number(c_x), in.number(c_y), in.number(c_z)};
-        const bool planned = kind == "planned";
-        if (t == 0) {
-            Track tr;
-            tr.algorithm = alg;
-            tr.uav_id = id;
-            tr.planned = planned;
-            tr.mission = mission;
-            d.tracks.push_back(std::move(tr));
-        } else {
-            if (d.tracks.empty() || d.tracks.back().uav_id != id || d.tracks.back().algorithm != alg || d.tracks.back().planned != planned)
-                throw FigureInputError(fmt::format("{}: t = {} of UAV {} does not follow its t = {} row", in.where(c_t), t, id, t - 1));
-            if (static_cast<std::size_t>(t) != d.tracks.back().points.size())
-                throw FigureInputError(fmt::format("{}: t = {} of UAV {}, expected t = {}", in.where(c_t), t, id, d.tracks.back().points.size()));
-            if (mission != d.tracks.back().mission)
-                throw FigureInputError(fmt::format("{}: mission {} of UAV {} changed from {}", in.where(c_mis), mission, id, d.tracks.back().mission));
-        }
-        if (t < 0) throw FigureInputError(fmt::format("{}: negative", in.where(c_t)));
-        d.tracks.back().points.push_back(p);
-    }
-    if (d.tracks.empty()) throw FigureInputError(fmt::format("{}: no data rows", name));
-    return d;
-}
-
-TrajectoryData read_trajectories(const fs::path& file) { return parse_trajectories(read_text(file), file.string()); }
-
-std::vector<std::string> MeanPathData::algorithms() const {
-    std::vector<std::string> out;
-    for (const auto& m : paths)
-        if (std::find(out.begin(), out.end(), m.algorithm) == out.end()) out.push_back(m.algorithm);
-    return out;
-}
-
-MeanPathData parse_mean_paths(std::string_view content, const std::string& name) {
-    CsvReader in(content, name);
-    const std::size_t c_sc = in.column("scenario"), c_alg = in.column("algorithm"), c_mis = in.column("mission"), c_k = in.column("k"),
-                      c_x = in.column("x"), c_y = in.column("y"), c_z = in.column("z");
-    MeanPathData d;
-    while (in.next()) {
-        const std::string sc(in.text(c_sc));
-        if (d.paths.empty()) d.scenario = sc;
-        if (sc != d.scenario) throw FigureInputError(fmt::format("{}: '{}', the file began with '{}'", in.where(c_sc), sc, d.scenario));
-        const std::string alg(in.text(c_alg));
-        if (alg.empty()) throw FigureInputError(fmt::format("{}: empty", in.where(c_alg)));
-        const int mission = in.integer(c_mis), k = in.integer(c_k);
-        if (mission < 1) throw FigureInputError(fmt::format("{}: {} is not a mission number (>= 1)", in.where(c_mis), mission));
-        const Vec3 p{in.number(c_x), in.number(c_y), in.number(c_z)};
-        if (k == 0) {
-            for (const MeanPath& m : d.paths)
-                if (m.algorithm == alg && m.mission == mission)
-                    throw FigureInputError(fmt::format("{}: {} mission {} begins again (k = 0), its first row is line {}", in.where(c_k),
-                                                       alg, mission, m.line));
-            d.paths.push_back({alg, mission, in.line(), {}});
-        } else {
-            if (d.paths.empty() || d.paths.back().algorithm != alg || d.paths.back().mission != mission)
-                throw FigureInputError(fmt::format("{}: k = {} of {} mission {} does not follow its k = {} row", in.where(c_k), k, alg,
-                                                   mission, k - 1));
-            if (static_cast<std::size_t>(k) != d.paths.back().points.size())
-                throw FigureInputError(fmt::format("{}: k = {} of {} mission {}, expected k = {}", in.where(c_k), k, alg, mission,
-                                                   d.paths.back().points.size()));
-        }
-        d.paths.back().points.push_back(p);
-    }
-    if (d.paths.empty()) throw FigureInputError(fmt::format("{}: no data rows", name));
-    return d;
-}
-
-MeanPathData read_mean_paths(const fs::path& file) { return parse_mean_paths(read_text(file), file.string()); }
-
-std::vector<MinDistanceRow> parse_min_distance(std::string_view content, const std::string& name) {
-    CsvReader in(content, name);
-    const std::size_t c_alg = in.column("algorithm"), c_t = in.column("t"), c_d = in.column("min_distance");
-    std::vector<MinDistanceRow> out;
-    while (in.next()) out.push_back({std::string(in.text(c_alg)), in.integer(c_t), in.number(c_d, true)});
-    return out;
-}
 
 double mission_progress(const Mission& m, const Vec3& p) {
     const double ex = m.end.x - m.start.x, ey = m.end.y - m.start.y;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,10 @@ struct MinDistanceRow {
     double distance = 0;  // NaN when the field is empty (fewer than two pursuers flying)
 };
 std::vector<MinDistanceRow> parse_min_distance(std::string_view content, const std::string& name);
+
+// routes.csv of a guided run (columns mission, k, x, y, z; the rows of a
+// mission consecutive with k = 0, 1, ...): the route points per mission.
+std::map<int, std::vector<Vec3>> parse_routes(std::string_view content, const std::string& name);
 
 // s_k of the altitude cut-aways (spec 6.4): the horizontal projection of p - S
 // on E - S divided by |E - S|_h^2 (0 at the start, 1 at the end point).
