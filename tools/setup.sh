@@ -8,7 +8,8 @@ cd "$root"
 
 packages=(build-essential cmake git ca-certificates curl unzip ccache
           libeigen3-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev libboost-math-dev gnuplot-nox)
+          libcli11-dev libboost-math-dev gnuplot-nox
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,7 +11,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
   # -O1 with line tables: readable sanitizer stacks at half the compile time of -O2 -g.
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1" \
-    -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF >/dev/null
+    -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF -DMHBENCH_PYTHON=OFF >/dev/null
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
   dir=build
