@@ -47,7 +47,7 @@ def problem(id: str, dim: int, data_dir: Optional[Union[str, os.PathLike]] = Non
     ``data_dir``: the CEC2022 data files (default: $MHBENCH_CEC2022_DATA, then
     ~/.local/share/mhbench/cec2022). ``bounds``: (lo, hi) overriding the box of
     every coordinate. Unknown suites or functions raise KeyError; a dimension
-    the function does not have, or missing data, raise ValueError."""
+    the function does not have raises ValueError, missing data files RuntimeError."""
     return _core._problem(id, int(dim), None if data_dir is None else os.fspath(data_dir),
                           None if bounds is None else (float(bounds[0]), float(bounds[1])))
 

@@ -51,6 +51,12 @@ py::module_& numpy() {
     return *np;
 }
 
+std::vector<py::ssize_t> shape_of(py::handle size) {
+    if (size.is_none()) return {};
+    if (PyLong_Check(size.ptr())) return {size.cast<py::ssize_t>()};
+    return size.cast<std::vector<py::ssize_t>>();
+}
+
 // Two parameters broadcast against each other (and `size`), filled by draw(a, b).
 template <class Draw>
 py::object fill2(Rng& rng, py::handle a, py::handle b, py::handle size, Draw draw) {
@@ -58,21 +64,16 @@ py::object fill2(Rng& rng, py::handle a, py::handle b, py::handle size, Draw dra
         (PyFloat_Check(b.ptr()) || PyLong_Check(b.ptr())))
         return py::float_(draw(rng, a.cast<double>(), b.cast<double>()));
     auto& np = numpy();
-    py::object shape = size.is_none() ? np.attr("broadcast")(a, b).attr("shape") : py::object(np.attr("shape")(np.attr("empty")(size, "u1")));
+    py::object shape = size.is_none() ? py::object(np.attr("broadcast")(a, b).attr("shape")) : py::object(py::cast(shape_of(size)));
     auto A = DoubleArray::ensure(np.attr("broadcast_to")(a, shape));
     auto B = DoubleArray::ensure(np.attr("broadcast_to")(b, shape));
     if (!A || !B) throw py::error_already_set();
     py::array_t<double> out(shape.cast<std::vector<py::ssize_t>>());
     double* o = out.mutable_data();
     for (py::ssize_t i = 0; i < out.size(); ++i) o[i] = draw(rng, A.data()[i], B.data()[i]);
-    return std::move(out);
+    return out;
 }
 
-std::vector<py::ssize_t> shape_of(py::handle size) {
-    if (size.is_none()) return {};
-    if (PyLong_Check(size.ptr())) return {size.cast<py::ssize_t>()};
-    return size.cast<std::vector<py::ssize_t>>();
-}
 
 // A Python optimizer instance running one run.
 class PythonOptimizer final : public Optimizer {
@@ -144,7 +145,7 @@ void register_class(py::object cls, const std::string& name, const std::string& 
             throw std::invalid_argument(fmt::format("register {}: parameter {} has type '{}' (real, integer, boolean, choice)",
                                                     name, pname, type));
     }
-    Params(name, info.params);  // the defaults must be valid
+    [[maybe_unused]] const Params defaults(name, info.params);  // the defaults must be valid
     // The class lives as long as the registry: one reference kept for good.
     PyObject* c = cls.release().ptr();
     const auto specs = info.params;
@@ -228,7 +229,7 @@ C++ twin draw the same numbers.)")
                  if (size.is_none()) return py::int_(g.integer(a, b));
                  py::array_t<long long> out(shape_of(size));
                  for (py::ssize_t i = 0; i < out.size(); ++i) out.mutable_data()[i] = g.integer(a, b);
-                 return std::move(out);
+                 return out;
              }, py::arg("low"), py::arg("high") = py::none(), py::arg("size") = py::none(), py::arg("endpoint") = false,
              "Integers in [low, high) ([low, high] with endpoint=True; [0, low) if high is None), as numpy's")
         .def("permutation", [](const RngView& r, int n) {

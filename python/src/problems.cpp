@@ -83,7 +83,7 @@ std::vector<double> bound_vector(py::handle b, int dim, const char* what) {
     }
     if (a.ndim() != 1 || a.shape(0) != dim)
         throw std::invalid_argument(fmt::format("function_problem: {} has shape {}, expected ({},) like lower", what,
-                                                py::str(py::cast(a).attr("shape")).cast<std::string>(), dim));
+                                                py::str(a.attr("shape")).cast<std::string>(), dim));
     return {a.data(), a.data() + dim};
 }
 
@@ -145,7 +145,7 @@ py::object call(const ProblemHandle& h, py::handle x) {
         check_finite(xs, p.dim(), p.name().c_str());
         p.evaluate_batch(xs, o);
     }
-    return std::move(out);
+    return out;
 }
 
 std::string bounds_text(const Problem& p) {

@@ -64,10 +64,10 @@ def test_threads_and_resume_give_identical_reports(example, tmp_path):
     mhbench.run_study(ns["study"], one, threads=1, report=False)
     assert report_without_timing(one) == want
     part = tmp_path / "part"
-    s = mhbench.run_study(ns["study"], part, threads=2, only="PSO/F1?,SiMIDCS/", report=False)
-    assert s.ran == 33 and not s.report_written and s.missing == 75
+    s = mhbench.run_study(ns["study"], part, threads=2, only="PSO/F1?/*,SiMIDCS/", report=False)
+    assert s.ran == 45 and not s.report_written and s.missing == 63
     s = mhbench.run_study(ns["study"], part, threads=2, report=False)
-    assert (s.skipped, s.ran, s.report_written) == (33, 75, True)
+    assert (s.skipped, s.ran, s.report_written) == (45, 63, True)
     assert report_without_timing(part) == want
 
 

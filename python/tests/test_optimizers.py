@@ -122,7 +122,7 @@ mhbench.register(Recorder)
 
 
 def test_the_context_and_the_generator():
-    p = mhbench.problem("cec2022:F1", dim=4 if False else 10)
+    p = mhbench.problem("cec2022:F1", dim=10)
     r = mhbench.minimize("Recorder", p, max_fes=5, population=7, seed=3, step=0.25, flag=True)
     s = Recorder.seen
     assert s["params"] == {"step": 0.25, "k": 3, "flag": True, "mode": "a"}

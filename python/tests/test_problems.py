@@ -87,7 +87,7 @@ def test_bad_input():
         p(np.full(10, np.inf))
     with pytest.raises(TypeError, match=r"expected an array of numbers"):
         p(object())
-    with pytest.raises(ValueError):
+    with pytest.raises(TypeError, match=r"expected an array of numbers, got list"):
         p(["a"] * 10)
     with pytest.raises(KeyError, match=r"unknown problem suite 'cec2021'"):
         mhbench.problem("cec2021:F1", dim=10)
@@ -97,7 +97,7 @@ def test_bad_input():
         mhbench.problem("F1", dim=10)
     with pytest.raises(ValueError, match=r"dimension|D ="):
         mhbench.problem("cec2022:F6", dim=2)
-    with pytest.raises(ValueError):
+    with pytest.raises(RuntimeError, match=r"data directory '/nonexistent' \(from --data-dir\) does not exist"):
         mhbench.problem("cec2022:F1", dim=10, data_dir="/nonexistent")
 
 
