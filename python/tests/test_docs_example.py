@@ -82,9 +82,17 @@ def test_cpp_optimizers_give_the_command_lines_runs(example, cli, tmp_path):
     assert len(theirs) == 72
     for key, r in theirs.items():
         assert mine[key] == r, key
+    # the IOHprofiler export of the command line and of Python write the same files
+    # (the command line knows no Python optimizer, so it reads only this directory)
+    cli("export", "ioh", tmp_path / "cli", "--out", tmp_path / "ioh_cli")
+    s = mhbench.export_ioh(tmp_path / "cli", tmp_path / "ioh")
+    assert s["runs"] == 72 and len(s["files"]) == 2 * 12 * 2
+    for f in s["files"]:
+        rel = f.split("/ioh/", 1)[1]
+        assert (tmp_path / "ioh_cli" / rel).read_text() == open(f).read()
 
 
-def test_read_report_without_pandas_and_the_ioh_export(example, tmp_path, cli):
+def test_read_report_without_pandas_and_the_ioh_export(example, tmp_path):
     ns, d = example
     out = d / "out" / "pso"
     rep = mhbench.read_report(out, pandas=False)
@@ -92,10 +100,6 @@ def test_read_report_without_pandas_and_the_ioh_export(example, tmp_path, cli):
     assert rep.study["name"] == "pso_vs_simidcs_lshade"
     s = mhbench.export_ioh(out, tmp_path / "ioh")
     assert s["runs"] == 108 and s["missing"] == 0
-    cli("export", "ioh", out, "--out", tmp_path / "ioh_cli")
-    for f in s["files"]:
-        rel = f.split("/ioh/", 1)[1]
-        assert (tmp_path / "ioh_cli" / rel).read_text() == open(f).read()
     check_ioh(tmp_path / "ioh", read_log(out), json.load(open(out / "study.json")))
 
 
