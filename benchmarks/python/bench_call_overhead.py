@@ -13,6 +13,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 import timeit
 
 import numpy as np
@@ -21,8 +22,10 @@ import mhbench
 
 
 def python_ns(f, x, number, repeat):
-    """The best of `repeat` means over `number` calls, ns per call."""
-    t = timeit.Timer(lambda: f(x))
+    """The best of `repeat` means over `number` calls, CPU ns per call (process
+    time, as bench_cec2022's cpu_time: on a shared machine wall time mostly
+    measures the other processes)."""
+    t = timeit.Timer(lambda: f(x), timer=time.process_time)
     return min(t.repeat(repeat=repeat, number=number)) / number * 1e9
 
 
@@ -36,7 +39,7 @@ def cpp_ns(bench, functions):
     res = {}
     for b in json.loads(out)["benchmarks"]:
         f = int(b["name"].split("/")[1].split(":")[1])  # batch/F:1/D:10, one batch of 100 points per iteration
-        res[f] = b["real_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+        res[f] = b["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
     return res
 
 
