@@ -8,11 +8,7 @@ pybind11_add_module(mhbench_python MODULE
 set_target_properties(mhbench_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/mhbench)
-if(TARGET mhbench::mhbench)
-  target_link_libraries(mhbench_python PRIVATE mhbench::mhbench mh_options)
-else()
-  mh_link_all(mhbench_python)
-endif()
+target_link_libraries(mhbench_python PRIVATE mhbench::mhbench mh_options)
 
 # The pure Python files next to the extension (copied again when they change).
 file(GLOB _py CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mhbench/*)

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "experiments/ioh_export.hpp"
+#include "experiments/harness/ioh_export.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

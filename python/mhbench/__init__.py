@@ -7,7 +7,7 @@ harness (budget, seeding, run log, reports, statistics, figures).
     >>> f(f.lower)                        # one point -> float
     >>> r = mhbench.minimize("SiMIDCS", f, max_fes=10_000, population=100, seed=1)
 
-The whole guide, with a numpy PSO run against SiMIDCS and LSHADE in a study:
+The guide, with a numpy PSO run against SiMIDCS and LSHADE in a study:
 docs/python.md.
 """
 

@@ -9,7 +9,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "experiments/problems.hpp"
+#include "experiments/suites/problems.hpp"
 #include "python/src/common.hpp"
 
 namespace mh::python {

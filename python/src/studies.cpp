@@ -10,13 +10,13 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "experiments/ioh_export.hpp"
-#include "experiments/report_outputs.hpp"
-#include "experiments/report_writer.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/seeding.hpp"
-#include "experiments/study.hpp"
-#include "experiments/uav_experiment.hpp"
+#include "experiments/harness/ioh_export.hpp"
+#include "experiments/analysis/report_outputs.hpp"
+#include "experiments/harness/report_writer.hpp"
+#include "experiments/harness/runner.hpp"
+#include "experiments/study/seeding.hpp"
+#include "experiments/study/study.hpp"
+#include "experiments/uav/uav_experiment.hpp"
 #include "optimizers/optimizer.hpp"
 #include "python/src/common.hpp"
 
