@@ -35,7 +35,7 @@ if(MHBENCH_PYTHON AND NOT pybind11_FOUND)
   message(FATAL_ERROR "MHBENCH_PYTHON=ON needs pybind11-dev, python3-dev and python3-numpy (tools/setup.sh installs them)")
 endif()
 if(NOT MHBENCH_PYTHON)
-  message(STATUS "mhbench: the Python package is not built (MHBENCH_PYTHON=OFF; needs pybind11-dev, python3-dev, python3-numpy)")
+  message(STATUS "mhbench: the Python package is not built (MHBENCH_PYTHON=OFF: a sanitizer build, or no pybind11-dev, python3-dev, python3-numpy)")
 endif()
 
 find_program(CCACHE_PROGRAM ccache)
