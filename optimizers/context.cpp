@@ -60,6 +60,10 @@ EvalContext::EvalContext(const Problem& problem, std::uint64_t seed, Options opt
         throw std::invalid_argument(fmt::format("max_fes must be at least 1 (got {})", options_.max_fes));
     if (options_.population < 1)
         throw std::invalid_argument(fmt::format("population must be at least 1 (got {})", options_.population));
+    limit_ = options_.max_fes;
+    has_target_ = !std::isnan(options_.target_error);
+    if (has_target_ && !problem.optimum())
+        throw std::invalid_argument("a target error needs a problem with a known optimum");
     if (options_.checkpoints.empty()) {
         options_.checkpoints = default_checkpoints(options_.max_fes);
     } else {
@@ -82,6 +86,7 @@ inline void EvalContext::record(std::span<const double> x, double f) {
         best_index_ = used_;
         best_point_.assign(x.begin(), x.end());
         if (options_.record_improvements) improvements_.push_back({used_, f - optimum_});
+        if (has_target_ && target_hit_ == 0 && reaches_target(f)) limit_ = target_hit_ = used_;
     }
     const auto& cps = options_.checkpoints;
     if (next_checkpoint_ < cps.size() && cps[next_checkpoint_] == used_) {
@@ -106,7 +111,7 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
                                                 xs.size(), n, d));
     if (n == 0) return 0;
     if (exhausted()) throw BudgetExhausted{};
-    const std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(remaining()));
+    std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(remaining()));
     problem_.evaluate_batch(xs.first(k * d), out.first(k));
     if (observers_.empty() && !options_.record_improvements) {
         // The bookkeeping of record() per segment between checkpoints: the
@@ -125,15 +130,29 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
                 }
             }
             const double m = segment_min(out.data() + i, end - i, best_value_);
+            bool hit = false;
             if (m < best_value_) {
                 std::size_t j = i;
-                while (!(out[j] == m)) ++j;  // the earliest point with the minimum value
+                if (has_target_ && reaches_target(m)) {
+                    // The first point at the target ends the run; it beats every
+                    // earlier point (all above the target), so it is the best.
+                    while (!reaches_target(out[j])) ++j;
+                    hit = true;
+                    if (j + 1 < end) at_checkpoint = false;
+                    end = j + 1;
+                } else {
+                    while (!(out[j] == m)) ++j;  // the earliest point with the minimum value
+                }
                 best_value_ = out[j];
                 best_index_ = used_ + static_cast<long long>(j - i) + 1;
                 best_point_.assign(xs.begin() + static_cast<std::ptrdiff_t>(j * d),
                                    xs.begin() + static_cast<std::ptrdiff_t>(j * d + d));
             }
             used_ += static_cast<long long>(end - i);
+            if (hit) {
+                limit_ = target_hit_ = used_;
+                k = end;
+            }
             if (at_checkpoint) {
                 trace_.push_back({used_, best_value_ - optimum_});
                 ++next_checkpoint_;
@@ -141,7 +160,10 @@ std::size_t EvalContext::evaluate_batch(std::span<const double> xs, std::span<do
             i = end;
         }
     } else {
-        for (std::size_t i = 0; i < k; ++i) record(xs.subspan(i * d, d), out[i]);
+        for (std::size_t i = 0; i < k; ++i) {
+            record(xs.subspan(i * d, d), out[i]);
+            if (exhausted()) k = i + 1;  // the target was reached: the rest is not counted
+        }
     }
     std::fill(out.begin() + static_cast<std::ptrdiff_t>(k), out.end(), std::numeric_limits<double>::infinity());
     return k;

@@ -16,6 +16,14 @@
 //    ends the run normally. Optimizers should still stop by themselves by
 //    checking remaining(); the exception is the guarantee, not the mechanism.
 //
+// Target stop (Options::target_error, e.g. the CEC 2022 competition's 1e-8):
+// the first evaluation whose error f - f* is <= the target ends the run. Its
+// 1-based index is target_hit() ("FEterm"); the effective budget becomes that
+// index, so remaining() is 0 and later requests are refused exactly as if the
+// budget were exhausted (not performed, not counted). Inside a batch the
+// points after the hit are not counted and get +infinity, as beyond max_fes.
+// max_fes() stays the nominal budget (optimizers schedule on it).
+//
 // A NaN value never becomes the best. Observers see every evaluation in
 // order; with none attached they cost one branch per batch.
 #pragma once
@@ -60,9 +68,13 @@ public:
         int population = 0;                  // the requested population size
         std::vector<long long> checkpoints;  // empty: default_checkpoints(max_fes)
         bool record_improvements = false;    // also trace every improvement
+        // Stop at the first evaluation with f - f* <= target_error (NaN: no
+        // target stop). Needs a problem with a known optimum.
+        double target_error = std::numeric_limits<double>::quiet_NaN();
     };
 
-    // Throws std::invalid_argument for max_fes < 1 or population < 1.
+    // Throws std::invalid_argument for max_fes < 1 or population < 1, or a
+    // target_error on a problem without a known optimum.
     EvalContext(const Problem& problem, std::uint64_t seed, Options options);
 
     // What the optimizer may know of the problem.
@@ -74,8 +86,11 @@ public:
 
     long long max_fes() const noexcept { return options_.max_fes; }
     long long used() const noexcept { return used_; }
-    long long remaining() const noexcept { return options_.max_fes - used_; }
-    bool exhausted() const noexcept { return used_ >= options_.max_fes; }
+    long long remaining() const noexcept { return limit_ - used_; }
+    bool exhausted() const noexcept { return used_ >= limit_; }
+    // The 1-based index of the first evaluation with error <= target_error,
+    // 0 if none (or no target).
+    long long target_hit() const noexcept { return target_hit_; }
 
     double evaluate(std::span<const double> x);
     std::size_t evaluate_batch(std::span<const double> xs, std::span<double> out);
@@ -97,12 +112,16 @@ public:
 
 private:
     void record(std::span<const double> x, double f);
+    bool reaches_target(double f) const noexcept { return f - optimum_ <= options_.target_error; }
 
     const Problem& problem_;
     Rng rng_;
     Options options_;
     double optimum_;
     long long used_ = 0;
+    long long limit_ = 0;       // max_fes, or target_hit_ once the target is reached
+    long long target_hit_ = 0;
+    bool has_target_ = false;
     double best_value_ = std::numeric_limits<double>::infinity();
     long long best_index_ = 0;
     std::vector<double> best_point_;
