@@ -68,7 +68,7 @@ add_custom_target(mh_git_commit
 # themselves through static initialisers, so their object files must be linked
 # whole into every program: mh_link_all() links every folder's objects directly.
 function(mh_link_all target)
-  target_link_libraries(${target} PRIVATE mh_experiments mh_planning mh_cec2022 mh_optimizers mh_options)
+  target_link_libraries(${target} PRIVATE mh_competition mh_experiments mh_planning mh_cec2022 mh_optimizers mh_options)
 endfunction()
 
 # Every folder globs its own sources, so adding an optimizer is one new file.
@@ -82,6 +82,7 @@ add_subdirectory(optimizers)
 add_subdirectory(cec2022)
 add_subdirectory(planning)
 add_subdirectory(experiments)
+add_subdirectory(experiments/competition)
 add_subdirectory(tools)
 if(MHBENCH_BUILD_TESTS)
   enable_testing()
