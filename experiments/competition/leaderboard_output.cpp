@@ -251,8 +251,8 @@ std::string leaderboard_tex(const Leaderboard& lb) {
         const auto& e = lb.entries[i];
         o += fmt::format("{} & {} & {}", lb.rank[i], e.kind == EntryKind::added ? fmt::format("\\textbf{{{}}}", esc(e.name)) : esc(e.name),
                          kind_text(e.kind));
-        for (int dim : lb.dims) o += " & " + pts(lb.total_d[dim_index(dim)][i]);
-        if (both(lb)) o += " & " + pts(lb.total[i]);
+        for (int dim : lb.dims) fmt::format_to(std::back_inserter(o), " & {}", pts(lb.total_d[dim_index(dim)][i]));
+        if (both(lb)) fmt::format_to(std::back_inserter(o), " & {}", pts(lb.total[i]));
         o += " \\\\\n";
     }
     o += "\\hline\n\\end{tabular}\n";
@@ -262,12 +262,12 @@ std::string leaderboard_tex(const Leaderboard& lb) {
 std::string matrix_csv(const Leaderboard& lb, int dim) {
     const int d = dim_index(dim);
     std::string o = "row beats column";
-    for (const auto& e : lb.entries) o += "," + e.name;
+    for (const auto& e : lb.entries) fmt::format_to(std::back_inserter(o), ",{}", e.name);
     o += ",Total\n";
     for (std::size_t a = 0; a < lb.entries.size(); ++a) {
         o += lb.entries[a].name;
-        for (auto v : lb.scores[d].matrix[a]) o += "," + pts(static_cast<double>(v) / 2.0);
-        o += "," + pts(lb.total_d[d][a]) + "\n";
+        for (auto v : lb.scores[d].matrix[a]) fmt::format_to(std::back_inserter(o), ",{}", pts(static_cast<double>(v) / 2.0));
+        fmt::format_to(std::back_inserter(o), ",{}\n", pts(lb.total_d[d][a]));
     }
     return o;
 }
