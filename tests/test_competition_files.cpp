@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/competition_protocol.hpp"
 #include "experiments/competition/result_files.hpp"
 #include "tests/support/test_problems.hpp"
 

@@ -13,7 +13,7 @@
 
 #include "experiments/competition/leaderboard.hpp"
 #include "experiments/competition/leaderboard_output.hpp"
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/competition_protocol.hpp"
 #include "experiments/competition/result_files.hpp"
 #include "experiments/competition/sidecar.hpp"
 #include "tests/support/test_problems.hpp"

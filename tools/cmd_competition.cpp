@@ -13,7 +13,7 @@
 #include "experiments/competition/leaderboard.hpp"
 #include "experiments/competition/leaderboard_figures.hpp"
 #include "experiments/competition/leaderboard_output.hpp"
-#include "experiments/output_files.hpp"
+#include "experiments/io/output_files.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

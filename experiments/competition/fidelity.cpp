@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "experiments/competition/protocol.hpp"
-#include "experiments/statistics.hpp"
+#include "experiments/study/competition_protocol.hpp"
+#include "experiments/analysis/statistics.hpp"
 
 namespace mh::competition {
 

@@ -1,7 +1,7 @@
 // Fidelity of a reimplemented CEC 2022 entry (issue 13): per (F, D), our new
 // entry against the submitted entry it reimplements: mean thresholded final
 // errors, successes, the two-sided Wilcoxon rank-sum p of the harness's
-// statistics (experiments/statistics.hpp) at alpha, and the pairwise score
+// statistics (experiments/analysis/statistics.hpp) at alpha, and the pairwise score
 // S_F(ours, theirs) (450 = indistinguishable by the competition's rule).
 #pragma once
 

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/competition_protocol.hpp"
 #include "experiments/competition/sidecar.hpp"
 
 namespace mh::competition {

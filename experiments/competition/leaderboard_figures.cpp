@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "experiments/competition/leaderboard_output.hpp"
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/competition_protocol.hpp"
 
 namespace mh::competition {
 

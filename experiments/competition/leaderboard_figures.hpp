@@ -1,5 +1,5 @@
 // Figures of the CEC 2022 leaderboard through the project's gnuplot code
-// (experiments/figures.hpp): the final scores as bars (submitted entries
+// (experiments/analysis/figures.hpp): the final scores as bars (submitted entries
 // grey, ours coloured), per new entry a 12 x 2 heat map of its function ranks,
 // and per (F, D) the mean error at the 16 recording points of our entries
 // beside the submitted top three (from the entries' runs/ files).
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "experiments/competition/leaderboard.hpp"
-#include "experiments/figures.hpp"
+#include "experiments/analysis/figures.hpp"
 
 namespace mh::competition {
 

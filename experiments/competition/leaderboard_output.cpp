@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "experiments/competition/protocol.hpp"
-#include "experiments/output_files.hpp"
+#include "experiments/study/competition_protocol.hpp"
+#include "experiments/io/output_files.hpp"
 
 namespace mh::competition {
 

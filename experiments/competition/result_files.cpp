@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "experiments/competition/number_text.hpp"
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/number_text.hpp"
+#include "experiments/study/competition_protocol.hpp"
 
 namespace mh::competition {
 

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "experiments/competition/protocol.hpp"
+#include "experiments/study/competition_protocol.hpp"
 
 namespace mh::competition {
 
