@@ -98,7 +98,7 @@ RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& reco
         const auto& t = tasks[it->second];
         const auto& alg = study.algorithms[static_cast<std::size_t>(t.algorithm)];
         const auto& prob = study.problems[static_cast<std::size_t>(t.problem)];
-        const auto& checkpoints = checkpoints_of(study, alg);
+        const auto checkpoints = checkpoints_of(study, alg, t.dim);
         bool trace_ok = r.trace.size() == checkpoints.size();
         for (std::size_t k = 0; trace_ok && k < r.trace.size(); ++k) trace_ok = r.trace[k].fes == checkpoints[k];
         if (r.seed != t.seed || r.optimizer != alg.name || r.problem_id != prob.id || !trace_ok) {
@@ -165,7 +165,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                 res["optimum"] = first.optimum ? finite_or_null(*first.optimum) : json(nullptr);
                 json runs = json::array();
                 std::vector<double> errors;
-                std::vector<std::vector<double>> at(checkpoints_of(study, alg).size());
+                std::vector<std::vector<double>> at(checkpoints_of(study, alg, dim).size());
                 for (int r = 0; r < study.runs; ++r) {
                     const RunRecord& rec = check.records.at(next++);
                     json run;
@@ -206,7 +206,7 @@ nlohmann::json build_report(const Study& study, const RunLogCheck& check, const 
                                   {"max", finite_or_null(s.max)},
                                   {"ci95", json::array({finite_or_null(s.ci_low), finite_or_null(s.ci_high)})}};
                 json conv;
-                conv["fes"] = checkpoints_of(study, alg);
+                conv["fes"] = checkpoints_of(study, alg, dim);
                 json mean = json::array(), median = json::array(), mn = json::array(), mx = json::array();
                 for (const auto& v : at) {
                     const auto cs = summarise(v);

@@ -68,6 +68,14 @@ nlohmann::json record_to_json(const RunRecord& r) {
     j["best_point"] = bp;
     j["trace"] = trace_json(r.trace);
     if (!r.improvements.empty()) j["improvements"] = trace_json(r.improvements);
+    if (r.protocol) {
+        const auto& p = *r.protocol;
+        j["protocol"] = {{"name", p.name},
+                         {"max_fes", p.max_fes},
+                         {"threshold", p.threshold},
+                         {"checkpoint_base", p.checkpoint_base == 0 ? json("D") : json(p.checkpoint_base)},
+                         {"fe_term", p.fe_term > 0 ? json(p.fe_term) : json("not reached")}};
+    }
     return j;
 }
 
@@ -90,6 +98,18 @@ RunRecord record_from_json(const nlohmann::json& j) {
         for (const auto& v : j.at("best_point")) r.best_point.push_back(number_from(v));
         r.trace = trace_from(j.at("trace"));
         if (j.contains("improvements")) r.improvements = trace_from(j["improvements"]);
+        if (j.contains("protocol")) {
+            const json& p = j["protocol"];
+            RunProtocol q;
+            q.name = p.at("name").get<std::string>();
+            q.max_fes = p.at("max_fes").get<long long>();
+            q.threshold = p.at("threshold").get<double>();
+            const json& b = p.at("checkpoint_base");
+            q.checkpoint_base = b.is_string() ? 0 : b.get<int>();
+            const json& t = p.at("fe_term");
+            q.fe_term = t.is_string() ? 0 : t.get<long long>();
+            r.protocol = q;
+        }
         return r;
     } catch (const json::exception& e) {
         throw std::invalid_argument(fmt::format("bad run record: {}", e.what()));

@@ -17,6 +17,17 @@
 
 namespace mh {
 
+// What a run of a protocol study (study field "protocol") keeps besides the
+// usual record: the protocol's fields and FEterm (spec cec2022_competition.md 1.9).
+struct RunProtocol {
+    std::string name;          // "cec2022_competition"
+    long long max_fes = 0;     // the budget at this dimension
+    double threshold = 0;      // the target error the run stopped at
+    int checkpoint_base = 0;   // 0: D, or 10
+    long long fe_term = 0;     // the evaluation that first reached the threshold; 0: not reached
+    friend bool operator==(const RunProtocol&, const RunProtocol&) = default;
+};
+
 // The record of one finished run (one line of the run log).
 struct RunRecord {
     std::string algorithm;  // algorithm label
@@ -35,6 +46,7 @@ struct RunRecord {
     std::vector<double> best_point;
     std::vector<TracePoint> trace;         // at the study's checkpoints
     std::vector<TracePoint> improvements;  // only if the study records them
+    std::optional<RunProtocol> protocol;   // only in protocol studies
 
     // "algorithm/problem/dim/run": the identity of the run within its study.
     std::string key() const;

@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/competition/export.hpp"
 #include "experiments/output_files.hpp"
 #include "optimizers/optimizer.hpp"
 
@@ -130,10 +131,11 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
     const Params params(info.name, info.params, alg.params);
     auto opt = info.make(params);
     EvalContext ctx(problem, task.seed,
-                    {.max_fes = budget_of(study, alg),
+                    {.max_fes = budget_of(study, alg, task.dim),
                      .population = population_of(study, alg),
-                     .checkpoints = checkpoints_of(study, alg),
-                     .record_improvements = study.record_improvements});
+                     .checkpoints = checkpoints_of(study, alg, task.dim),
+                     .record_improvements = study.record_improvements,
+                     .target_error = target_error_of(study)});
     const auto t0 = std::chrono::steady_clock::now();  // timing metadata only
     run_optimizer(*opt, ctx);
     const auto t1 = std::chrono::steady_clock::now();
@@ -154,6 +156,9 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
     r.best_point.assign(ctx.best_point().begin(), ctx.best_point().end());
     r.trace = ctx.trace();
     r.improvements = ctx.improvements();
+    if (!study.protocol.empty())
+        r.protocol = RunProtocol{study.protocol, budget_of(study, alg, task.dim), target_error_of(study),
+                                 study.checkpoint_base, ctx.target_hit()};
     return r;
 }
 
@@ -297,6 +302,8 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     if (check.complete()) {
         write_file_atomic(report_file, build_report(study, check, collect_environment(threads)).dump(2) + "\n");
         summary.report_written = true;
+        if (!study.protocol.empty())
+            competition::export_competition(check.records, competition::setting_of(study), dir / "cec2022_competition");
     } else {
         say(fmt::format("{} of {} runs of the study are not in {} yet: no report written (run the rest, or merge "
                         "the shards with `mhbench merge`)",
@@ -344,6 +351,8 @@ MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& 
     write_file_atomic(out / "runs.jsonl", log);
     write_file_atomic(out / "report.json",
                       build_report(study, check, collect_environment(threads_for_environment)).dump(2) + "\n");
+    if (!study.protocol.empty())
+        competition::export_competition(check.records, competition::setting_of(study), out / "cec2022_competition");
     summary.records = check.records.size();
     return summary;
 }

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "cec2022/cec2022.hpp"
+#include "experiments/competition/protocol.hpp"
 #include "experiments/json_input.hpp"
 #include "experiments/published.hpp"
 #include "experiments/seeding.hpp"
@@ -126,8 +129,30 @@ void check_label(const Reader& r, const std::string& path, const std::string& la
 
 Study parse(const json& j, const Reader& r, const std::string& default_name) {
     r.only_fields(j, "", {"name", "description", "algorithms", "problems", "runs", "max_fes", "population", "seed",
-                          "checkpoints", "record_improvements", "reference", "published"});
+                          "checkpoints", "record_improvements", "reference", "published", "protocol",
+                          "checkpoint_base"});
     Study s;
+    namespace comp = mh::competition;
+    if (j.contains("protocol")) {
+        s.protocol = r.text(j["protocol"], "protocol");
+        if (s.protocol != comp::kProtocolName)
+            r.fail("protocol", fmt::format("unknown protocol '{}' (known: {})", s.protocol, comp::kProtocolName));
+        for (const char* f : {"max_fes", "checkpoints", "seed"})
+            if (j.contains(f))
+                r.fail(f, fmt::format("the protocol {} fixes the budgets (200,000 at D = 10, 1,000,000 at D = 20), "
+                                      "the 16 recording points and the seeds (docs/cec2022-competition.md); remove "
+                                      "\"{}\"",
+                                      s.protocol, f));
+        if (j.contains("checkpoint_base")) {
+            const json& b = j["checkpoint_base"];
+            if (b.is_string() && b.get<std::string>() == "D") s.checkpoint_base = 0;
+            else if (b.is_number_integer() && b.get<long long>() == 10) s.checkpoint_base = 10;
+            else r.fail("checkpoint_base", fmt::format("expected \"D\" (the report's rule, the default) or 10, got {}", b.dump()));
+        }
+    } else if (j.contains("checkpoint_base")) {
+        r.fail("checkpoint_base", "only a study with \"protocol\": \"cec2022_competition\" has a checkpoint base");
+    }
+    const bool competition = !s.protocol.empty();
     s.name = j.contains("name") ? r.text(j["name"], "name") : default_name;
     if (j.contains("description")) s.description = r.text(j["description"], "description");
 
@@ -142,6 +167,13 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
             alg.name = a.get<std::string>();
         } else {
             r.only_fields(a, path, {"name", "label", "params", "max_fes", "population", "checkpoints"});
+            if (competition)
+                for (const char* f : {"max_fes", "checkpoints"})
+                    if (a.contains(f))
+                        r.fail(Reader::child(path, f),
+                               fmt::format("the protocol {} fixes the budget and the recording points of every "
+                                           "algorithm; remove \"{}\"",
+                                           s.protocol, f));
             if (a.contains("max_fes"))
                 alg.max_fes = r.integer(a["max_fes"], Reader::child(path, "max_fes"), 1, 1000000000000000LL);
             if (a.contains("population"))
@@ -180,7 +212,9 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         s.algorithms.push_back(std::move(alg));
     }
 
-    const json& probs = r.required(j, "", "problems");
+    static const json competition_problems =
+        json::array({{{"suite", "cec2022"}, {"functions", "all"}, {"dims", json::array({10, 20})}}});
+    const json& probs = competition && !j.contains("problems") ? competition_problems : r.required(j, "", "problems");
     if (!probs.is_array() || probs.empty()) r.fail("problems", "expected a non-empty array");
     std::set<std::string> plabels;
     for (std::size_t i = 0; i < probs.size(); ++i) {
@@ -240,6 +274,17 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         }
         std::sort(dims.begin(), dims.end());
         dims.erase(std::unique(dims.begin(), dims.end()), dims.end());
+        if (competition) {
+            if (suite != "cec2022")
+                r.fail(Reader::child(path, p.contains("id") ? "id" : "suite"),
+                       fmt::format("the protocol {} runs the cec2022 suite only (got {})", s.protocol, suite));
+            for (std::size_t k = 0; k < dims.size(); ++k)
+                if (dims[k] != 10 && dims[k] != 20)
+                    r.fail(dpath, fmt::format("the protocol {} has D = 10 and 20 only (got {})", s.protocol, dims[k]));
+            if (p.contains("bounds") && !p["bounds"].is_null())
+                r.fail(Reader::child(path, "bounds"),
+                       fmt::format("the protocol {} uses the official box [-100, 100]^D", s.protocol));
+        }
 
         std::optional<std::pair<double, double>> bounds;
         if (p.contains("bounds") && !p["bounds"].is_null()) {
@@ -278,10 +323,17 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
     }
     if (s.problems.empty()) r.fail("problems", "no function is defined at the given dimensions");
 
-    s.runs = static_cast<int>(r.integer(r.required(j, "", "runs"), "runs", 1, 1000000));
-    s.max_fes = r.integer(r.required(j, "", "max_fes"), "max_fes", 1, 1000000000000000LL);
+    if (competition) {
+        s.runs = comp::kRuns;
+        if (j.contains("runs") && r.integer(j["runs"], "runs", 1, 1000000) != comp::kRuns)
+            r.fail("runs", fmt::format("the protocol {} has exactly {} runs per function and dimension (got {})",
+                                       s.protocol, comp::kRuns, j["runs"].dump()));
+    } else {
+        s.runs = static_cast<int>(r.integer(r.required(j, "", "runs"), "runs", 1, 1000000));
+        s.max_fes = r.integer(r.required(j, "", "max_fes"), "max_fes", 1, 1000000000000000LL);
+    }
     s.population = static_cast<int>(r.integer(r.required(j, "", "population"), "population", 1, 100000000));
-    {
+    if (!competition) {
         const json& seed = r.required(j, "", "seed");
         if (seed.is_number_unsigned()) s.seed = seed.get<std::uint64_t>();
         else if (seed.is_number_integer() && seed.get<long long>() >= 0) s.seed = static_cast<std::uint64_t>(seed.get<long long>());
@@ -293,7 +345,9 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
             }
         } else r.fail("seed", fmt::format("expected a non-negative integer, got {}", seed.dump()));
     }
-    if (j.contains("checkpoints") && !j["checkpoints"].is_null()) {
+    if (competition) {
+        // per dimension: checkpoints_of(study, algorithm, dim)
+    } else if (j.contains("checkpoints") && !j["checkpoints"].is_null()) {
         const json& c = j["checkpoints"];
         if (!c.is_array() || c.empty()) r.fail("checkpoints", "expected a non-empty array of evaluation counts");
         for (std::size_t k = 0; k < c.size(); ++k)
@@ -406,10 +460,15 @@ nlohmann::json study_to_json(const Study& s) {
         j["problems"].push_back({{"label", p.label}, {"id", p.id}, {"dims", p.dims}, {"bounds", b}});
     }
     j["runs"] = s.runs;
-    j["max_fes"] = s.max_fes;
+    if (!s.protocol.empty()) {
+        j["protocol"] = s.protocol;
+        j["checkpoint_base"] = s.checkpoint_base == 0 ? json("D") : json(s.checkpoint_base);
+    } else {
+        j["max_fes"] = s.max_fes;
+        j["seed"] = s.seed;
+        j["checkpoints"] = s.checkpoints;
+    }
     j["population"] = s.population;
-    j["seed"] = s.seed;
-    j["checkpoints"] = s.checkpoints;
     j["record_improvements"] = s.record_improvements;
     j["reference"] = s.reference;
     if (!s.published.empty()) {
@@ -450,6 +509,7 @@ void validate_study(const Study& s, const ProblemOptions& options) {
             throw std::invalid_argument(fmt::format("study {}: algorithm '{}' ({}) needs a population of at least {} "
                                                     "(the study gives it {})",
                                                     s.name, a.label, info.name, info.min_population, population_of(s, a)));
+        if (!s.protocol.empty()) continue;
         const auto& c = checkpoints_of(s, a);
         if (c.empty() || c.front() < 1 || c.back() > budget_of(s, a))
             throw std::invalid_argument(fmt::format("study {}: algorithm '{}': checkpoints must lie in [1, max_fes = {}]",
@@ -466,9 +526,41 @@ void validate_study(const Study& s, const ProblemOptions& options) {
                     fmt::format("study {}: problem '{}' ({}) at D = {}: {}", s.name, p.label, p.id, d, e.what()));
             }
         }
-    if (s.checkpoints.empty() || s.checkpoints.front() < 1 || s.checkpoints.back() > s.max_fes)
+    if (s.protocol.empty() && (s.checkpoints.empty() || s.checkpoints.front() < 1 || s.checkpoints.back() > s.max_fes))
         throw std::invalid_argument(fmt::format("study {}: checkpoints must lie in [1, max_fes = {}]", s.name, s.max_fes));
 }
+
+long long budget_of(const Study& s, const StudyAlgorithm& a, int dim) {
+    return s.protocol.empty() ? budget_of(s, a) : competition::max_fes(dim);
+}
+
+std::vector<long long> checkpoints_of(const Study& s, const StudyAlgorithm& a, int dim) {
+    if (s.protocol.empty()) return checkpoints_of(s, a);
+    const auto p = competition::recording_points(dim, s.checkpoint_base);
+    return {p.begin(), p.end()};
+}
+
+double target_error_of(const Study& s) {
+    return s.protocol.empty() ? std::numeric_limits<double>::quiet_NaN() : competition::kThreshold;
+}
+
+namespace {
+
+// The competition's seed table (input_data/Rand_Seeds.txt of the CEC2022
+// data), read once.
+const std::vector<std::uint64_t>& competition_seed_table() {
+    static const std::vector<std::uint64_t> t =
+        competition::read_rand_seeds(cec2022::resolve_data_dir() / "Rand_Seeds.txt");
+    return t;
+}
+
+int cec2022_function_of(const std::string& id) {
+    constexpr std::string_view prefix = "cec2022:F";
+    if (!id.starts_with(prefix)) throw std::invalid_argument(fmt::format("{} is not a cec2022 problem", id));
+    return std::stoi(id.substr(prefix.size()));
+}
+
+}  // namespace
 
 long long budget_of(const Study& s, const StudyAlgorithm& a) { return a.max_fes.value_or(s.max_fes); }
 int population_of(const Study& s, const StudyAlgorithm& a) { return a.population.value_or(s.population); }
@@ -483,8 +575,12 @@ std::vector<Task> expand_tasks(const Study& s) {
             for (int d : s.problems[static_cast<std::size_t>(p)].dims)
                 for (int r = 0; r < s.runs; ++r)
                     tasks.push_back({a, p, d, r,
-                                     task_seed(s.seed, s.algorithms[static_cast<std::size_t>(a)].label,
-                                               s.problems[static_cast<std::size_t>(p)].label, d, r)});
+                                     s.protocol.empty()
+                                         ? task_seed(s.seed, s.algorithms[static_cast<std::size_t>(a)].label,
+                                                     s.problems[static_cast<std::size_t>(p)].label, d, r)
+                                         : competition::competition_seed(
+                                               competition_seed_table(), d,
+                                               cec2022_function_of(s.problems[static_cast<std::size_t>(p)].id), r + 1)});
     return tasks;
 }
 

@@ -64,6 +64,11 @@ struct Study {
     bool record_improvements = false;
     std::string reference;  // an algorithm label; defaults to the first algorithm
     std::vector<PublishedRequest> published;
+    // "cec2022_competition" (docs/cec2022-competition.md): F1-F12, D = 10 and
+    // 20, budgets, recording points, seeds and the 1e-8 stop fixed by the
+    // protocol; max_fes, checkpoints and seed are then unset (0 / empty).
+    std::string protocol;
+    int checkpoint_base = 0;  // protocol only: 0 = base D (the report's rule), or 10
 };
 
 // What a run of algorithm `a` of study `s` gets: its own value where it has
@@ -71,6 +76,12 @@ struct Study {
 long long budget_of(const Study& s, const StudyAlgorithm& a);
 int population_of(const Study& s, const StudyAlgorithm& a);
 const std::vector<long long>& checkpoints_of(const Study& s, const StudyAlgorithm& a);
+// The same at dimension `dim`: in a protocol study the protocol's per-D
+// budget and recording points, otherwise the two functions above.
+long long budget_of(const Study& s, const StudyAlgorithm& a, int dim);
+std::vector<long long> checkpoints_of(const Study& s, const StudyAlgorithm& a, int dim);
+// The target error a run stops at (NaN: none).
+double target_error_of(const Study& s);
 
 // One run of a study: indices into the study's lists, plus its seed.
 struct Task {

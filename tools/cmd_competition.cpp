@@ -1,5 +1,6 @@
-// `mhbench leaderboard`: the CEC 2022 competition's ranking with new entries
-// (experiments/competition/, docs/cec2022-competition.md).
+// `mhbench leaderboard` (the CEC 2022 competition's ranking with new entries)
+// and `mhbench export cec2022-competition` (a competition study's per-run
+// files); experiments/competition/, docs/cec2022-competition.md.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,11 +10,14 @@
 
 #include <fmt/format.h>
 
+#include "experiments/competition/export.hpp"
 #include "experiments/competition/fidelity.hpp"
 #include "experiments/competition/leaderboard.hpp"
 #include "experiments/competition/leaderboard_figures.hpp"
 #include "experiments/competition/leaderboard_output.hpp"
 #include "experiments/output_files.hpp"
+#include "experiments/runlog.hpp"
+#include "experiments/runner.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -106,6 +110,31 @@ void setup(CLI::App& app) {
                            board.dims.size() == 2 ? fmt::format("; solo placement {} of 14", board.solo_rank[i]) : "");
         }
         fmt::print(stderr, "mhbench: wrote {} files under {}\n", files.size(), out.string());
+    });
+
+    struct ExportArgs {
+        std::string dir, out;
+        bool lossless = false;
+    };
+    auto e = std::make_shared<ExportArgs>();
+    CLI::App* ex = subcommand(app, "export", "Write a finished study's results in another format");
+    CLI::App* cc = ex->add_subcommand("cec2022-competition",
+                                      "The organizers' per-run files <entry>_<F>_<D>.txt (17 x 30, %16.7e) and a side-car "
+                                      "<entry>.cec2022.json per algorithm of a competition study");
+    cc->add_option("dir", e->dir, "The study directory (study.json, runs.jsonl)")->required();
+    cc->add_option("--out", e->out, "Output folder (default: DIR/cec2022_competition)");
+    cc->add_flag("--lossless", e->lossless, "Write %25.16e instead of %16.7e (recorded in the side-car; the "
+                                             "submitted entries were scored from about 8 digits)");
+    cc->callback([e] {
+        const fs::path dir = e->dir;
+        const auto study = read_study_dir(dir);
+        auto setting = c::setting_of(study);
+        setting.lossless = e->lossless;
+        const auto log = read_run_log(dir / "runs.jsonl");
+        const fs::path out = e->out.empty() ? dir / "cec2022_competition" : fs::path(e->out);
+        const auto files = c::export_competition(log.records, setting, out);
+        fmt::print(stderr, "mhbench: wrote {} files ({} entries) under {}\n", files.size(), setting.labels.size(),
+                   out.string());
     });
 }
 
