@@ -1,5 +1,6 @@
-// `mhbench leaderboard`: the CEC 2022 competition's ranking with new entries
-// (experiments/competition/, docs/cec2022-competition.md).
+// `mhbench leaderboard` (the CEC 2022 competition's ranking with new entries)
+// and `mhbench export cec2022-competition` (a competition study's per-run
+// files); experiments/competition/, docs/cec2022-competition.md.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,9 @@
 #include "experiments/competition/leaderboard.hpp"
 #include "experiments/competition/leaderboard_figures.hpp"
 #include "experiments/competition/leaderboard_output.hpp"
+#include "experiments/harness/competition_export.hpp"
+#include "experiments/harness/runlog.hpp"
+#include "experiments/harness/runner.hpp"
 #include "experiments/io/output_files.hpp"
 #include "tools/command.hpp"
 
@@ -106,6 +110,31 @@ void setup(CLI::App& app) {
                            board.dims.size() == 2 ? fmt::format("; solo placement {} of 14", board.solo_rank[i]) : "");
         }
         fmt::print(stderr, "mhbench: wrote {} files under {}\n", files.size(), out.string());
+    });
+
+    struct ExportArgs {
+        std::string dir, out;
+        bool lossless = false;
+    };
+    auto e = std::make_shared<ExportArgs>();
+    CLI::App* ex = subcommand(app, "export", "Write a finished study's results in another format");
+    CLI::App* cc = ex->add_subcommand("cec2022-competition",
+                                      "The organizers' per-run files <entry>_<F>_<D>.txt (17 x 30, %16.7e) and a side-car "
+                                      "<entry>.cec2022.json per algorithm of a competition study");
+    cc->add_option("dir", e->dir, "The study directory (study.json, runs.jsonl)")->required();
+    cc->add_option("--out", e->out, "Output folder (default: DIR/cec2022_competition)");
+    cc->add_flag("--lossless", e->lossless, "Write %25.16e instead of %16.7e (recorded in the side-car; the "
+                                             "submitted entries were scored from about 8 digits)");
+    cc->callback([e] {
+        const fs::path dir = e->dir;
+        const auto study = read_study_dir(dir);
+        auto setting = c::setting_of(study);
+        setting.lossless = e->lossless;
+        const auto log = read_run_log(dir / "runs.jsonl");
+        const fs::path out = e->out.empty() ? dir / "cec2022_competition" : fs::path(e->out);
+        const auto files = c::export_competition(log.records, setting, out);
+        fmt::print(stderr, "mhbench: wrote {} files ({} entries) under {}\n", files.size(), setting.labels.size(),
+                   out.string());
     });
 }
 

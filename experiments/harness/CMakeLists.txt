@@ -1,3 +1,4 @@
-# Running a study: the parallel runner, the run log, the report writer.
+# Running a study: the parallel runner, the run log, the report writer, and
+# the export of a competition study's per-run files.
 mh_room(mh_harness)
-target_link_libraries(mh_harness PUBLIC mh_study mh_analysis mh_io OpenMP::OpenMP_CXX Threads::Threads)
+target_link_libraries(mh_harness PUBLIC mh_study mh_analysis mh_competition mh_io OpenMP::OpenMP_CXX Threads::Threads)
