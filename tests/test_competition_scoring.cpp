@@ -11,7 +11,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/competition/fidelity.hpp"
 #include "experiments/competition/leaderboard.hpp"
+#include "experiments/competition/leaderboard_figures.hpp"
 #include "experiments/competition/leaderboard_output.hpp"
 #include "experiments/study/competition_protocol.hpp"
 #include "experiments/competition/result_files.hpp"
@@ -384,6 +386,38 @@ TEST(CompetitionLeaderboard, Refusals) {
     }
     entries.push_back(lbc_copy());
     EXPECT_THROW(c::build_leaderboard(entries, c::ScoringMode::correct, {10, 20}, "data"), std::invalid_argument);
+}
+
+TEST(CompetitionLeaderboard, FiguresAndFidelity) {
+    auto entries = submitted();
+    auto copy = lbc_copy();
+    copy.maps_to = "NL-SHADE-LBC";
+    entries.push_back(copy);
+    const auto lb = c::build_leaderboard(entries, c::ScoringMode::correct, {10, 20}, "data");
+    const auto bars = c::totals_figure(lb);
+    // First bar EA4eig (grey), third LBC-copy (coloured).
+    EXPECT_EQ(bars.data.substr(bars.data.find('\n') + 1, 36), "0 195204.5 0xb0b0b0 \"EA4eigN100_10\"\n");
+    EXPECT_NE(bars.data.find("2 192715.5 0x1f77b4 \"LBC-copy\""), std::string::npos);
+    const auto heat = c::function_rank_figure(lb, 13);
+    EXPECT_EQ(heat.name, "function_ranks_LBC-copy");
+    // F1 at D = 10: LBC-copy's rank among 14 is its original's.
+    const auto lbc = index_of(lb, "NL-SHADE-LBC");
+    EXPECT_NE(heat.data.find(fmt::format("0 1 {}\n", lb.function_rank[0][lbc][0])), std::string::npos);
+    const auto conv = c::convergence_figures(lb, data_dir() / "runs");
+    ASSERT_EQ(conv.size(), 24u);
+    EXPECT_NE(conv[0].data.find("# index 0: EA4eigN100_10"), std::string::npos);
+    EXPECT_EQ(conv[0].data.find("LBC-copy"), std::string::npos);  // no files of the copy: left out
+    // Fidelity of the copy against its original: every cell even, p = 1.
+    const auto f = c::fidelity(lb);
+    ASSERT_EQ(f.size(), 1u);
+    ASSERT_EQ(f[0].cells.size(), 24u);
+    for (const auto& cell : f[0].cells) {
+        EXPECT_EQ(cell.score, 450);
+        EXPECT_EQ(cell.p, 1.0);
+        EXPECT_EQ(cell.sign, "=");
+        EXPECT_EQ(cell.mean_ours, cell.mean_theirs);
+    }
+    EXPECT_NE(c::fidelity_markdown(f).find("sum of S_F over the 24 cells: 10800.0 of 21600 (even: 10800)"), std::string::npos);
 }
 
 TEST(CompetitionLeaderboard, OneDimension) {

@@ -1,6 +1,7 @@
 // `mhbench leaderboard` (the CEC 2022 competition's ranking with new entries)
 // and `mhbench export cec2022-competition` (a competition study's per-run
 // files); experiments/competition/, docs/cec2022-competition.md.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "experiments/competition/fidelity.hpp"
 #include "experiments/competition/leaderboard.hpp"
@@ -114,6 +116,7 @@ void setup(CLI::App& app) {
 
     struct ExportArgs {
         std::string dir, out;
+        std::vector<std::string> algorithms;
         bool lossless = false;
     };
     auto e = std::make_shared<ExportArgs>();
@@ -123,6 +126,9 @@ void setup(CLI::App& app) {
                                       "<entry>.cec2022.json per algorithm of a competition study");
     cc->add_option("dir", e->dir, "The study directory (study.json, runs.jsonl)")->required();
     cc->add_option("--out", e->out, "Output folder (default: DIR/cec2022_competition)");
+    cc->add_option("--algorithms", e->algorithms,
+                   "Only these algorithm labels (comma-separated), e.g. those of a study still running")
+        ->delimiter(',');
     cc->add_flag("--lossless", e->lossless, "Write %25.16e instead of %16.7e (recorded in the side-car; the "
                                              "submitted entries were scored from about 8 digits)");
     cc->callback([e] {
@@ -130,6 +136,13 @@ void setup(CLI::App& app) {
         const auto study = read_study_dir(dir);
         auto setting = c::setting_of(study);
         setting.lossless = e->lossless;
+        if (!e->algorithms.empty()) {
+            for (const auto& a : e->algorithms)
+                if (std::find(setting.labels.begin(), setting.labels.end(), a) == setting.labels.end())
+                    throw std::invalid_argument(fmt::format("--algorithms: '{}' is no algorithm label of study {} ({})", a,
+                                                            study.name, fmt::join(setting.labels, ", ")));
+            setting.labels = e->algorithms;
+        }
         const auto log = read_run_log(dir / "runs.jsonl");
         const fs::path out = e->out.empty() ? dir / "cec2022_competition" : fs::path(e->out);
         const auto files = c::export_competition(log.records, setting, out);

@@ -1,0 +1,30 @@
+# mhbench figure: mean error at the recording points, F2, D = 10
+# Regenerate from this directory: gnuplot convergence_F2_D10.gp   (writes convergence_F2_D10.png and convergence_F2_D10.svg)
+reset
+if (!exists("outbase")) outbase = 'convergence_F2_D10'
+floor = 1e-08  # errors below this are drawn at it (log axis)
+clip(y) = (y != y ? NaN : (y > floor ? y : floor))
+set datafile missing '?'
+set logscale xy
+set format y '10^{%L}'
+set grid
+set title 'F2 (D = 10): ours beside the submitted top three' noenhanced
+set xlabel 'Function evaluations'
+set ylabel 'Mean error (30 runs)'
+set key outside right top vertical
+if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
+    set terminal pngcairo size 1000,650 font ',11'
+} else {
+    set terminal png size 1000,650
+}
+set output outbase.'.png'
+plot 'convergence_F2_D10.dat' index 0 using 1:(clip($2)) with linespoints lw 2 pt 1 dt 2 lc rgb '#404040' title 'EA4eigN100_10 (submitted)' noenhanced, \
+     'convergence_F2_D10.dat' index 1 using 1:(clip($2)) with linespoints lw 2 pt 2 dt 2 lc rgb '#808080' title 'NL-SHADE-LBC (submitted)' noenhanced, \
+     'convergence_F2_D10.dat' index 2 using 1:(clip($2)) with linespoints lw 2 pt 3 dt 2 lc rgb '#b0b0b0' title 'NL-SHADE-RSP-MID (submitted)' noenhanced, \
+     'convergence_F2_D10.dat' index 3 using 1:(clip($2)) with linespoints lw 3 pt 4 lc rgb '#1f77b4' title 'EO' noenhanced, \
+     'convergence_F2_D10.dat' index 4 using 1:(clip($2)) with linespoints lw 3 pt 5 lc rgb '#d62728' title 'GKSO' noenhanced, \
+     'convergence_F2_D10.dat' index 5 using 1:(clip($2)) with linespoints lw 3 pt 6 lc rgb '#2ca02c' title 'LSHADE' noenhanced
+set terminal svg size 1000,650 dynamic font ',11'
+set output outbase.'.svg'
+replot
+set output
