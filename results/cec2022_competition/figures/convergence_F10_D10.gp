@@ -23,7 +23,8 @@ plot 'convergence_F10_D10.dat' index 0 using 1:(clip($2)) with linespoints lw 2 
      'convergence_F10_D10.dat' index 2 using 1:(clip($2)) with linespoints lw 2 pt 3 dt 2 lc rgb '#b0b0b0' title 'NL-SHADE-RSP-MID (submitted)' noenhanced, \
      'convergence_F10_D10.dat' index 3 using 1:(clip($2)) with linespoints lw 3 pt 4 lc rgb '#1f77b4' title 'EO' noenhanced, \
      'convergence_F10_D10.dat' index 4 using 1:(clip($2)) with linespoints lw 3 pt 5 lc rgb '#d62728' title 'GKSO' noenhanced, \
-     'convergence_F10_D10.dat' index 5 using 1:(clip($2)) with linespoints lw 3 pt 6 lc rgb '#2ca02c' title 'LSHADE' noenhanced
+     'convergence_F10_D10.dat' index 5 using 1:(clip($2)) with linespoints lw 3 pt 6 lc rgb '#2ca02c' title 'LSHADE' noenhanced, \
+     'convergence_F10_D10.dat' index 6 using 1:(clip($2)) with linespoints lw 3 pt 7 lc rgb '#ff7f0e' title 'LSHADE_cnEpSin' noenhanced
 set terminal svg size 1000,650 dynamic font ',11'
 set output outbase.'.svg'
 replot
