@@ -14,6 +14,29 @@ option(MHBENCH_NATIVE "Compile for the host CPU (-march=native); results may the
 option(MHBENCH_PORTABLE "Bit-portable arithmetic: no FMA contraction, no vector maths library" OFF)
 option(MHBENCH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(MHBENCH_BUILD_TESTS "Build the tests" ON)
+# The Python package (python/, docs/python.md): ON when pybind11, the Python
+# headers and numpy are installed for the interpreter (not in sanitizer builds:
+# the interpreter is not instrumented).
+set(MHBENCH_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the extension is built for")
+set(_mh_python_default OFF)
+if(NOT MHBENCH_SANITIZE AND EXISTS ${MHBENCH_PYTHON_EXECUTABLE})
+  set(Python_EXECUTABLE ${MHBENCH_PYTHON_EXECUTABLE})
+  find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+  if(Python_FOUND AND Python_Development.Module_FOUND AND Python_NumPy_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+    if(pybind11_FOUND)
+      set(_mh_python_default ON)
+    endif()
+  endif()
+endif()
+option(MHBENCH_PYTHON "Build the Python package mhbench (pybind11)" ${_mh_python_default})
+if(MHBENCH_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "MHBENCH_PYTHON=ON needs pybind11-dev, python3-dev and python3-numpy (tools/setup.sh installs them)")
+endif()
+if(NOT MHBENCH_PYTHON)
+  message(STATUS "mhbench: the Python package is not built (MHBENCH_PYTHON=OFF: a sanitizer build, or no pybind11-dev, python3-dev, python3-numpy)")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -70,6 +93,9 @@ add_custom_target(mh_git_commit
 # (libmhbench.so; static with -DMHBENCH_SHARED=OFF), that every program links.
 option(MHBENCH_SHARED "Build libmhbench as a shared library (OFF: static, linked whole)" ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ${MHBENCH_SHARED})
+if(MHBENCH_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # a static library is linked into the extension module too
+endif()
 # A program need not be relinked when only the shared library's code changed.
 set(CMAKE_LINK_DEPENDS_NO_SHARED ON)
 set(MH_ROOMS "" CACHE INTERNAL "")
@@ -102,4 +128,7 @@ if(MHBENCH_BUILD_TESTS)
 endif()
 if(MHBENCH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(MHBENCH_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): its tests are ctest tests
 endif()

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "cec2022/cec2022.hpp"
-#include "benchmarks/cheap_sphere.hpp"
+#include "benchmarks/shade_bench.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace {
