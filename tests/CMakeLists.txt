@@ -47,3 +47,7 @@ if(NOT MHBENCH_SANITIZE)
     set_tests_properties(scale_out.${_s} PROPERTIES LABELS scale-out SKIP_RETURN_CODE 77 TIMEOUT 120)
   endforeach()
 endif()
+
+# environment.git_commit: "-dirty" and the untracked sources (cmake/git_commit.cmake).
+add_test(NAME git_commit_provenance COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/git_commit_provenance.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(git_commit_provenance PROPERTIES LABELS unit)

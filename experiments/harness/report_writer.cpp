@@ -247,7 +247,7 @@ nlohmann::json collect_environment(int threads) {
     std::tm tm{};
     ::gmtime_r(&now, &tm);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return {{"mhbench_version", build_info().version},
+    nlohmann::json env = {{"mhbench_version", build_info().version},
             {"git_commit", build_info().git_commit},
             {"compiler", build_info().compiler},
             {"flags", trim(build_info().flags)},
@@ -261,6 +261,10 @@ nlohmann::json collect_environment(int threads) {
             {"portable", false}
 #endif
     };
+    // Sources the commit does not hold (a new optimizer not yet committed):
+    // the report names them, and git_commit ends in "-dirty".
+    if (const auto files = untracked_sources(); !files.empty()) env["untracked_sources"] = files;
+    return env;
 }
 
 }  // namespace mh

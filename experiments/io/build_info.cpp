@@ -9,4 +9,18 @@ const BuildInfo& build_info() noexcept {
     return info;
 }
 
+std::vector<std::string> untracked_sources() {
+    std::vector<std::string> files;
+    std::string line;
+    for (const char* c = MHBENCH_UNTRACKED_SOURCES; *c; ++c) {
+        if (*c != '\n') {
+            line += *c;
+        } else if (!line.empty()) {
+            files.push_back(line);
+            line.clear();
+        }
+    }
+    return files;
+}
+
 }  // namespace mh

@@ -132,6 +132,7 @@ json manifest(const UavStudy& study, const World& w) {
     m["study"] = study.document;
     m["software"] = {{"name", "mhbench"}, {"version", build_info().version}, {"git_commit", build_info().git_commit},
                      {"evaluator_kernel", std::string(LocalPathCost::kernel_isa())}};
+    if (const auto files = untracked_sources(); !files.empty()) m["software"]["untracked_sources"] = files;
     const CostParams& c = p.cost;
     m["table_p"] = {{"scenario", p.name},
                     {"grid", p.grid},
