@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -209,7 +210,7 @@ TEST_F(Runner, ThreadsAndShardsGiveIdenticalReports) {
         EXPECT_NE(std::string(e.what()).find("16 of 48 runs are missing"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("RandomSearch/F1/2/1"), std::string::npos) << e.what();
     }
-    // another study's directory: refused
+    // another seed's directory: refused
     auto other = *study_;
     other.seed = 43;
     const auto foreign = scratch("foreign");
@@ -220,7 +221,7 @@ TEST_F(Runner, ThreadsAndShardsGiveIdenticalReports) {
         mh::merge_studies({shards[0], foreign, shards[2]}, scratch("mixed"));
         ADD_FAILURE() << "merged different studies";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("different study"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("disagree on a task: field 'seed'"), std::string::npos) << e.what();
     }
 }
 
@@ -265,25 +266,132 @@ TEST_F(Runner, ResumesAfterAKillThatToreTheLastLine) {
     EXPECT_EQ(results_only(load(dir / "report.json")), reference());
 }
 
-TEST_F(Runner, RefusesADirectoryOfAnotherStudyUnlessForced) {
+TEST_F(Runner, RefusesAChangeToTheSettingsOfExistingRunsUnlessForced) {
     const auto dir = scratch("refuse");
     fs::create_directories(dir);
     fs::copy(*reference_dir_, dir, fs::copy_options::recursive);
-    auto other = *study_;
-    other.runs = 2;
-    try {
-        mh::run_study(other, dir, quiet(1));
-        ADD_FAILURE() << "ran into another study's directory";
-    } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("holds another study"), std::string::npos) << e.what();
+    // Each change would alter runs already in the log: refused, naming the field.
+    const std::vector<std::pair<std::string, std::function<void(mh::Study&)>>> changes = {
+        {"field 'seed'", [](mh::Study& s) { s.seed = 43; }},
+        {"field 'algorithms.Hill-small.population'", [](mh::Study& s) { s.population = 12; }},
+        {"field 'algorithms.Hill-small.max_fes'", [](mh::Study& s) { s.algorithms[1].max_fes = 400, s.algorithms[1].checkpoints = std::vector<long long>{1, 400}; }},
+        {"field 'algorithms.Hill-small.params.step'", [](mh::Study& s) { s.algorithms[1].params["step"] = "0.06"; }},
+        {"field 'algorithms.Hill-small.optimizer'", [](mh::Study& s) { s.algorithms[1].name = "RandomSearch", s.algorithms[1].params.clear(); }},
+        {"field 'problems.F2.bounds'", [](mh::Study& s) { s.problems[1].bounds = std::pair{-50.0, 50.0}; }},
+        {"field 'problems.F2.id'", [](mh::Study& s) { s.problems[1].id = "testsuite:F1"; }},
+        {"field 'record_improvements'", [](mh::Study& s) { s.record_improvements = false; }},
+    };
+    for (const auto& [field, change] : changes) {
+        auto other = *study_;
+        change(other);
+        try {
+            mh::run_study(other, dir, quiet(1));
+            ADD_FAILURE() << "ran a study with a changed " << field;
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(read(dir / "runs.jsonl"), read(*reference_dir_ / "runs.jsonl"));  // untouched
+        EXPECT_EQ(read(dir / "study.json"), read(*reference_dir_ / "study.json"));
     }
-    EXPECT_EQ(lines(dir / "runs.jsonl"), kTasks);  // untouched
+    auto other = *study_;
+    other.population = 12;
     auto o = quiet(1);
     o.force = true;
     const auto s = mh::run_study(other, dir, o);
-    EXPECT_EQ(s.ran, 3u * 2u * 2u * 2u);
+    EXPECT_EQ(s.ran, kTasks);
     EXPECT_EQ(lines(dir / "runs.jsonl.replaced-1"), kTasks);
-    EXPECT_EQ(load(dir / "report.json")["study"]["runs"], 2);
+    EXPECT_EQ(load(dir / "report.json")["study"]["population"], 12);
+}
+
+// A study grown by an algorithm, a function, a dimension and runs runs only
+// the new tasks, and its report is that of the grown study run at once.
+TEST_F(Runner, AGrownStudyRunsOnlyTheNewTasksAndReportsAsIfRunAtOnce) {
+    auto grown = *study_;
+    grown.algorithms.push_back(mh::parse_study(R"({"name": "x", "algorithms": [{"name": "TestHill", "label": "Hill-big",
+        "params": {"step": 0.3}}], "problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [2]}],
+        "runs": 1, "max_fes": 10, "population": 2, "seed": 1})", "x.json").algorithms.front());
+    grown.problems.push_back(grown.problems.front());
+    grown.problems.back().label = "F3";
+    grown.problems.back().id = "testsuite:F3";
+    grown.problems.back().dims = {2};
+    grown.problems[0].dims = {2, 5, 10};  // F1 gains D = 10
+    grown.runs = 14;                       // ten more runs
+    const std::size_t grown_tasks = 4 * (3 + 2 + 1) * 14;
+    const auto at_once = scratch("grown-at-once");
+    ASSERT_EQ(mh::run_study(grown, at_once, quiet(2)).ran, grown_tasks);
+
+    const auto dir = scratch("grown");
+    fs::create_directories(dir);
+    fs::copy(*reference_dir_, dir, fs::copy_options::recursive);
+    // one step at a time: an algorithm, then a function and a dimension, then ten runs
+    auto step1 = *study_;
+    step1.algorithms.push_back(grown.algorithms.back());
+    auto s = mh::run_study(step1, dir, quiet(2));
+    EXPECT_EQ(s.skipped, kTasks);
+    EXPECT_EQ(s.ran, 2u * 2u * 4u);
+    auto step2 = step1;
+    step2.problems = grown.problems;
+    s = mh::run_study(step2, dir, quiet(1));
+    EXPECT_EQ(s.ran, 4u * (1 + 1) * 4u);
+    s = mh::run_study(grown, dir, quiet(2));
+    EXPECT_EQ(s.ran, 4u * 6u * 10u);
+    EXPECT_EQ(s.skipped, 4u * 6u * 4u);
+    EXPECT_EQ(lines(dir / "runs.jsonl"), grown_tasks);
+    EXPECT_EQ(results_only(load(dir / "report.json")), results_only(load(at_once / "report.json")));
+    EXPECT_EQ(read(dir / "study.json"), read(at_once / "study.json"));
+
+    // Removing entries hides them from the report and keeps their runs.
+    s = mh::run_study(*study_, dir, quiet(1));
+    EXPECT_EQ(s.ran, 0u);
+    EXPECT_EQ(lines(dir / "runs.jsonl"), grown_tasks);
+    EXPECT_EQ(results_only(load(dir / "report.json")), reference());
+    // ... and adding them back brings their runs back without running them again.
+    s = mh::run_study(grown, dir, quiet(1));
+    EXPECT_EQ(s.ran, 0u);
+    EXPECT_EQ(results_only(load(dir / "report.json")), results_only(load(at_once / "report.json")));
+    // A removed label may not come back with other settings: its runs are still there.
+    auto changed = *study_;
+    changed.algorithms.push_back(grown.algorithms.back());
+    changed.algorithms.back().params["step"] = "0.2";
+    s = mh::run_study(*study_, dir, quiet(1));
+    try {
+        mh::run_study(changed, dir, quiet(1));
+        ADD_FAILURE() << "a removed label came back with other parameters";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("field 'algorithms.Hill-big.params.step'"), std::string::npos) << e.what();
+    }
+}
+
+// Folders of different studies whose common tasks agree merge into their union.
+TEST_F(Runner, MergesFoldersOfDifferentStudiesIntoTheirUnion) {
+    auto hills = *study_;
+    hills.algorithms.erase(hills.algorithms.begin());  // the two hill climbers
+    hills.reference = "Hill-small";
+    auto random = *study_;
+    random.algorithms.resize(1);                      // RandomSearch alone
+    const auto a = scratch("union-a"), b = scratch("union-b");
+    mh::run_study(hills, a, quiet(1));
+    mh::run_study(random, b, quiet(2));
+    const auto merged = scratch("union");
+    const auto m = mh::merge_studies({b, a}, merged);
+    EXPECT_EQ(m.records, kTasks);
+    EXPECT_EQ(results_only(load(merged / "report.json")), reference());
+
+    // Folders that disagree on a task's settings: refused, naming the field and both folders.
+    auto other = random;
+    other.population = 11;
+    const auto c = scratch("union-c");
+    mh::run_study(other, c, quiet(1));
+    try {
+        mh::merge_studies({b, c}, scratch("union-bad"));
+        ADD_FAILURE() << "merged folders that disagree on a task";
+    } catch (const std::runtime_error& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("field 'algorithms.RandomSearch.population': 10 in"), std::string::npos) << msg;
+        EXPECT_NE(msg.find((b / "study.json").string()), std::string::npos) << msg;
+        EXPECT_NE(msg.find((c / "study.json").string()), std::string::npos) << msg;
+    }
+    EXPECT_FALSE(fs::exists(scratch("union-bad") / "report.json"));
 }
 
 // An algorithm with its own budget and population: its runs use them, its

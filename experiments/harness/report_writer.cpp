@@ -92,7 +92,7 @@ RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& reco
         const std::string key = r.key();
         auto it = index.find(key);
         if (it == index.end()) {
-            c.foreign.push_back(key);
+            ++c.hidden;
             continue;
         }
         const auto& t = tasks[it->second];

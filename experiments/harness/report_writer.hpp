@@ -31,11 +31,15 @@ struct RunLogCheck {
     std::vector<std::string> missing;     // task keys with no record
     std::vector<std::string> duplicates;  // task keys with several identical records (one is kept)
     std::vector<std::string> conflicts;   // task keys with records that differ in results
-    std::vector<std::string> foreign;     // records that are no task of the study (or of another seed)
+    std::vector<std::string> foreign;     // records with a task's key but another seed, optimizer, problem or parameters
+    std::size_t hidden = 0;               // records of no task of the study (entries removed from a grown study): kept, not reported
     bool complete() const { return missing.empty() && conflicts.empty() && foreign.empty(); }
 };
 // Matches `records` to the tasks of `study`. Two records of one task are
 // duplicates if they agree in everything but wall_seconds, else conflicts.
+// Records whose key is no task of the study are counted in `hidden`: a
+// study folder keeps the runs of entries that were removed from its study
+// file (experiments/study/growth.hpp).
 RunLogCheck check_run_log(const Study& study, const std::vector<RunRecord>& records);
 
 // The report of a study whose run log is complete (check.complete()); throws

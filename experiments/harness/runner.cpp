@@ -22,6 +22,7 @@
 #include <fmt/ranges.h>
 
 #include "experiments/io/output_files.hpp"
+#include "experiments/study/growth.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace mh {
@@ -60,6 +61,14 @@ std::string read_text(const fs::path& file) {
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+json read_json_file(const fs::path& file) {
+    try {
+        return json::parse(read_text(file));
+    } catch (const json::parse_error& e) {
+        throw std::runtime_error(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
+    }
 }
 
 std::string clock_text(double seconds) {
@@ -160,13 +169,7 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
 Study read_study_dir(const fs::path& dir) {
     const auto file = dir / "study.json";
     if (!fs::exists(file)) throw std::runtime_error(fmt::format("{} holds no study.json", dir.string()));
-    json j;
-    try {
-        j = json::parse(read_text(file));
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
-    }
-    return study_from_json(j, file.string());
+    return study_from_json(read_json_file(file), file.string());
 }
 
 RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& options) {
@@ -178,16 +181,22 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     const auto study_file = dir / "study.json";
     const auto log_file = dir / "runs.jsonl";
     const auto report_file = dir / "report.json";
-    const json wanted = study_identity(study);
-    bool write_study = true;
+    const auto settings_file = dir / "tasks.json";
+    // The settings of every label the folder has runs of; the study may add
+    // labels, dimensions and runs, never change those (study/growth.hpp).
+    json settings = task_settings(study);
+    bool write_settings = true;
     if (fs::exists(study_file) || fs::exists(log_file)) {
         std::string why;
         if (!fs::exists(study_file)) {
             why = "it has a run log but no study.json";
         } else {
             try {
-                if (study_identity(read_study_dir(dir)) == wanted) write_study = false;
-                else why = fmt::format("it holds another study ({})", study_file.string());
+                const json done = fs::exists(settings_file) ? read_json_file(settings_file)
+                                                            : task_settings(read_study_dir(dir));
+                const json grown = union_settings(done, settings, study_file.string(), "study " + study.name);
+                write_settings = grown != done || !fs::exists(settings_file);
+                settings = grown;
             } catch (const std::exception& e) {
                 why = e.what();
             }
@@ -207,10 +216,13 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
                 say(fmt::format("--force: the previous run log is now {}", aside.string()));
             }
             fs::remove(report_file);
+            settings = task_settings(study);
+            write_settings = true;
         }
     }
-    // The full study (its analysis settings may have changed; its identity has not).
-    if (write_study || study_to_json(read_study_dir(dir)) != study_to_json(study))
+    if (write_settings) write_file_atomic(settings_file, settings.dump(2) + "\n");
+    // The study as given now (a grown or shrunk one, or changed analysis settings).
+    if (!fs::exists(study_file) || study_to_json(read_study_dir(dir)) != study_to_json(study))
         write_file_atomic(study_file, study_to_json(study).dump(2) + "\n");
 
     // What is done already.
@@ -307,15 +319,24 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
 
 MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& out, int threads_for_environment) {
     if (inputs.empty()) throw std::invalid_argument("merge: no input directories");
-    const Study study = read_study_dir(inputs.front());
-    const json wanted = study_identity(study);
-    std::vector<RunRecord> all;
+    // Shards of one study, or folders of different studies whose common
+    // labels agree: the union (study/growth.hpp).
+    std::vector<Study> studies;
+    std::vector<std::string> names;
     for (const auto& dir : inputs) {
         if (fs::exists(out) && fs::exists(dir) && fs::equivalent(dir, out))
             throw std::invalid_argument(fmt::format("merge: the output {} is one of the inputs", out.string()));
-        if (study_identity(read_study_dir(dir)) != wanted)
-            throw std::runtime_error(fmt::format("merge: {} holds a different study than {} (study.json differs)",
-                                                 dir.string(), inputs.front().string()));
+        studies.push_back(read_study_dir(dir));
+        names.push_back((dir / "study.json").string());
+    }
+    Study study;
+    try {
+        study = union_study(studies, names);
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(fmt::format("merge: the folders disagree on a task: {}", e.what()));
+    }
+    std::vector<RunRecord> all;
+    for (const auto& dir : inputs) {
         auto contents = read_run_log(dir / "runs.jsonl");
         if (contents.torn_tail)
             default_message(fmt::format("{}: ignoring an incomplete last line", (dir / "runs.jsonl").string()));
@@ -336,11 +357,12 @@ MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& 
                                              expand_tasks(study).size(), list_some(check.missing)));
     fs::create_directories(out);
     const DirLock lock(out);
-    if (fs::exists(out / "study.json") && study_identity(read_study_dir(out)) != wanted)
+    if (fs::exists(out / "study.json") && study_identity(read_study_dir(out)) != study_identity(study))
         throw std::runtime_error(fmt::format("merge: {} holds another study", out.string()));
     std::string log;
     for (const auto& r : check.records) log += record_to_json(r).dump() + "\n";
     write_file_atomic(out / "study.json", study_to_json(study).dump(2) + "\n");
+    write_file_atomic(out / "tasks.json", task_settings(study).dump(2) + "\n");
     write_file_atomic(out / "runs.jsonl", log);
     write_file_atomic(out / "report.json",
                       build_report(study, check, collect_environment(threads_for_environment)).dump(2) + "\n");
