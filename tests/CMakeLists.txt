@@ -51,3 +51,9 @@ endif()
 # environment.git_commit: "-dirty" and the untracked sources (cmake/git_commit.cmake).
 add_test(NAME git_commit_provenance COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/git_commit_provenance.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(git_commit_provenance PROPERTIES LABELS unit)
+
+# report.html rendered by headless Chromium (skipped where Chromium is absent).
+if(NOT MHBENCH_SANITIZE)
+  add_test(NAME html_report_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/html_report_chromium.sh $<TARGET_FILE:mhbench>)
+  set_tests_properties(html_report_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()

@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/analysis/published.hpp"
+#include "experiments/analysis/placement.hpp"
 #include "experiments/analysis/published_table.hpp"
+#include "experiments/analysis/tables.hpp"
 #include "experiments/analysis/report_outputs.hpp"
 #include "experiments/analysis/report_reader.hpp"
 #include "tests/support/report_fixture.hpp"
@@ -250,6 +252,62 @@ TEST(Compare, ReportOutputsWriteTheStudysPublishedComparisons) {
     EXPECT_NE(out.notes[0].find("comparison 'lost' skipped: published table"), std::string::npos) << out.notes[0];
     o.comparisons = false;
     EXPECT_EQ(write_report_outputs(dir, o).comparisons, 0);
+}
+
+}  // namespace
+}  // namespace mh::analysis
+
+namespace mh::analysis {
+namespace {
+
+// Ours1 has no row in the table: placed among Theirs1, B and Other. By hand:
+// F1 means B 300.5, Other 301, Theirs1 300.125, Ours1 300 -> ranks 3, 4, 2, 1;
+// F2 means 410, 401, 406, 406.5 -> ranks 4, 1, 2, 3; mean ranks 3.5, 2.5, 2, 2.
+// Friedman (b = 2 blocks, k = 4): rank sums 7, 5, 4, 4, chi2 = 12/(2*4*5) * 106 - 3*2*5 = 1.8, df 3.
+TEST(Placement, AmongThePublishedRowsByHand) {
+    const Placement p = place_among_published(our_report(), parse_published_table(published_json(), "paper.json"), 10,
+                                              {"Ours1"}, "population 10, 100 evaluations, 4 runs, study seed 1");
+    EXPECT_EQ(p.rows, (std::vector<std::string>{"B", "Other", "Theirs1", "Ours1"}));
+    EXPECT_EQ(p.ours, (std::vector<bool>{false, false, false, true}));
+    EXPECT_EQ(p.mean[3], (std::vector<double>{300.0, 406.5}));
+    EXPECT_EQ(p.rank[0], (std::vector<double>{3, 4}));
+    EXPECT_EQ(p.rank[1], (std::vector<double>{4, 1}));
+    EXPECT_EQ(p.rank[2], (std::vector<double>{2, 2}));
+    EXPECT_EQ(p.rank[3], (std::vector<double>{1, 3}));
+    EXPECT_EQ(p.mean_rank, (std::vector<double>{3.5, 2.5, 2.0, 2.0}));
+    EXPECT_NEAR(p.friedman.chi2, 1.8, 1e-12);
+    EXPECT_EQ(p.friedman.df, 3);
+    EXPECT_NEAR(p.friedman.p, 0.614935, 1e-6);  // chi-square(3) upper tail at 1.8
+
+    const std::string md = placement_markdown(p);
+    EXPECT_NE(md.find("other people's runs (10 runs each)"), std::string::npos) << md;
+    // Each column has as many digits as it needs to tell its means apart: 4 here
+    // (F1: 3.005, 3.010, 3.001, 3.000 e+02; F2: 4.100, 4.010, 4.060, 4.065 e+02).
+    EXPECT_NE(md.find("| **Ours1** (ours) | **3.000e+02** (1) | 4.065e+02 (3) | 2.00 | 1 |"), std::string::npos) << md;
+    const std::string tex = placement_latex(p, "tab:x");
+    EXPECT_NE(tex.find("\\label{tab:x}"), std::string::npos);
+    EXPECT_NE(tex.find("\\toprule"), std::string::npos);
+    EXPECT_NE(tex.find("\\textbf{Ours1} (ours) & \\textbf{$3.000\\times10^{2}$} & $4.065\\times10^{2}$ & 2.00 \\\\"),
+              std::string::npos) << tex;
+    const std::string csv = placement_csv(p);
+    EXPECT_NE(csv.find("Ours1,ours,F2,406.5,3\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("Theirs1,published,mean rank,,2\n"), std::string::npos) << csv;
+
+    // A label of ours that is also a row of the table must be mapped, not placed twice.
+    EXPECT_THROW(place_among_published(our_report(), parse_published_table(published_json(), "paper.json"), 10, {"B"}, ""),
+                 std::invalid_argument);
+}
+
+TEST(TableNumbers, DigitsToTellValuesApartAndLatex) {
+    const std::vector<double> f9{229.3758, 229.3758, 229.2937, 229.3101};
+    EXPECT_EQ(format_value(f9[2]), format_value(f9[3]));  // both 2.293e+02 at the default 4 digits
+    EXPECT_EQ(digits_to_distinguish(f9), 5);               // 2.2938e+02, 2.2929e+02, 2.2931e+02
+    const std::vector<double> close{1.0, 1.0 + 1e-12};
+    EXPECT_EQ(digits_to_distinguish(close), 10);           // capped
+    EXPECT_EQ(latex_number(12345.678, 3), "$1.23\\times10^{4}$");
+    EXPECT_EQ(latex_number(-0.00123, 2), "$-1.2\\times10^{-3}$");
+    EXPECT_EQ(latex_number(5.0, 3), "$5.00$");
+    EXPECT_EQ(latex_number(0.0, 3), "$0$");
 }
 
 }  // namespace

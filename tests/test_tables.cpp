@@ -2,6 +2,8 @@
 // whose values are worked out by hand below.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 #include <string>
 
@@ -154,11 +156,34 @@ TEST(Tables, Markdown) {
 TEST(Tables, Latex) {
     const Report rep = fixture();
     const std::string tex = to_latex(build_table(rep, compute_statistics(rep, "B"), 10, TableStatistic::mean));
-    EXPECT_NE(tex.find("A & \\textbf{3.000e+00}$\\uparrow$ & \\underline{3.000e+01}$\\downarrow$ & 1/0/1 & 2.00 \\\\"),
+    EXPECT_NE(tex.find("A & \\textbf{$3.000$}$\\uparrow$ & \\underline{$3.000\\times10^{1}$}$\\downarrow$ & 1/0/1 & 2.00 \\\\"),
               std::string::npos) << tex;
-    EXPECT_NE(tex.find("C\\_x & \\underline{1.300e+01}$\\downarrow$ & \\textit{3.500e+00}$\\approx$"), std::string::npos) << tex;
-    EXPECT_NE(tex.find("\\begin{tabular}{lrrrr}"), std::string::npos) << tex;
-    EXPECT_NE(tex.find("\\end{table}"), std::string::npos);
+    EXPECT_NE(tex.find("C\\_x & \\underline{$1.300\\times10^{1}$}$\\downarrow$ & \\textit{$3.500$}$\\approx$"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\begin{tabular}{lrrrr}\n\\toprule\n"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\label{tab:mean-D10}"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("\\bottomrule\n\\end{tabular}\n\\end{table}"), std::string::npos) << tex;
+    // The caption says the budget, runs, population and seed.
+    EXPECT_NE(tex.find("D = 10, 5 runs, 1000 evaluations, population 10, study seed 1"), std::string::npos) << tex;
+}
+
+// Digits: as many as a problem's column needs to tell its values apart, or a fixed number.
+TEST(Tables, DigitsPerProblem) {
+    const Report rep = parse_report(
+        mh::test::make_report_json({"A", "B", "C"}, {"F9", "P2"},
+                                   {fr("A", "F9", {229.3758, 229.3758}), fr("B", "F9", {229.2937, 229.2937}),
+                                    fr("C", "F9", {229.3101, 229.3101}), fr("A", "P2", {1, 1}), fr("B", "P2", {2, 2}),
+                                    fr("C", "P2", {3, 3})},
+                                   std::string("A"), 2),
+        "digits/report.json");
+    const StudyStatistics s = compute_statistics(rep, "A");
+    const TableModel t = build_table(rep, s, 10, TableStatistic::mean);
+    EXPECT_EQ(t.digits, (std::vector<int>{5, 4}));
+    const std::string md = to_markdown(t);
+    EXPECT_NE(md.find("2.2929e+02"), std::string::npos) << md;
+    EXPECT_NE(md.find("2.2931e+02"), std::string::npos) << md;
+    const TableModel fixed = build_table(rep, s, 10, TableStatistic::mean, 3);
+    EXPECT_EQ(fixed.digits, (std::vector<int>{3, 3}));
+    EXPECT_NE(to_markdown(fixed).find("2.29e+02"), std::string::npos);
 }
 
 TEST(Tables, Transposed) {
@@ -169,7 +194,7 @@ TEST(Tables, Transposed) {
     EXPECT_NE(md.find("| P1 | **3.000e+00**↑ | _8.000e+00_ | <ins>1.300e+01</ins>↓ |\n"), std::string::npos) << md;
     EXPECT_NE(md.find("| +/=/- | 1/0/1 | — | 0/1/1 |\n| Mean rank | 2.00 | 1.50 | 2.50 |\n"), std::string::npos) << md;
     const std::string tex = to_latex(t, true);
-    EXPECT_NE(tex.find("$+/=/-$ & 1/0/1 & -- & 0/1/1 \\\\\nMean rank & 2.00 & 1.50 & 2.50 \\\\\n\\hline\n"), std::string::npos)
+    EXPECT_NE(tex.find("$+/=/-$ & 1/0/1 & -- & 0/1/1 \\\\\nMean rank & 2.00 & 1.50 & 2.50 \\\\\n\\midrule\n"), std::string::npos)
         << tex;
     EXPECT_NE(tex.find("\\multicolumn{4}{l}{Friedman"), std::string::npos) << tex;
 }
@@ -241,6 +266,34 @@ TEST(ReportOutputs, Formats) {
     } catch (const std::invalid_argument& e) {
         EXPECT_EQ(std::string(e.what()), "--format: unknown format \"pdf\" (choose from md, csv, tex)");
     }
+}
+
+}  // namespace
+}  // namespace mh::analysis
+
+namespace mh::analysis {
+namespace {
+
+TEST(Tables, RunsCsvHasOneLinePerRunThatReadsBackExactly) {
+    const Report r = fixture();
+    const std::string csv = runs_csv(r);
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "algorithm,problem,dim,run,seed,best,error,evaluations");
+    std::size_t n = 0;
+    std::vector<std::string> rows;
+    while (std::getline(in, line)) rows.push_back(line), ++n;
+    EXPECT_EQ(n, 3u * 2u * 5u);
+    EXPECT_EQ(rows.front(), "A,P1,10,0,0x0000000000000001,1,1,1000");
+    EXPECT_EQ(rows.back(), "C_x,P2,10,4,0x0000000000000001,5.5,5.5,1000");
+    const double third = 1.0 / 3.0;
+    const Report one = parse_report(
+        mh::test::make_report_json({"A"}, {"P1"}, {fr("A", "P1", {third})}, std::nullopt, 1), "one/report.json");
+    const std::string row = runs_csv(one).substr(runs_csv(one).find('\n') + 1);
+    const auto last_comma = row.rfind(',');
+    const auto error_text = row.substr(row.rfind(',', last_comma - 1) + 1, last_comma - row.rfind(',', last_comma - 1) - 1);
+    EXPECT_EQ(std::stod(error_text), third);  // 17 significant digits round-trip
 }
 
 }  // namespace

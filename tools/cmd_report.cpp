@@ -2,6 +2,8 @@
 // `mhbench compare-published DIR --table FILE` (our results against a published table).
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -19,7 +21,10 @@ struct ReportArgs {
     bool no_figures = false;
     bool no_comparisons = false;
     bool transpose = false;
+    bool html = false;  // accepted for clarity: report.html is written unless --no-html
+    bool no_html = false;
     double alpha = 0.05;
+    std::string digits = "auto";
 };
 
 struct CompareArgs {
@@ -37,13 +42,32 @@ void setup(CLI::App& app) {
     report->add_flag("--no-comparisons", ra->no_comparisons, "Skip the study's published comparisons");
     report->add_flag("--transpose", ra->transpose, "Problems as rows (default: algorithms as rows, as in the paper)");
     report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    report->add_flag("--html", ra->html, "Write DIR/report.html, one self-contained page (the default; see --no-html)");
+    report->add_flag("--no-html", ra->no_html, "Write no report.html");
+    report->add_option("--digits", ra->digits,
+                       "Significant digits in the tables: N (1-17), or auto: per problem as many (4-10) as it takes to "
+                       "tell its values apart")->capture_default_str();
     report->callback([ra] {
         analysis::ReportOptions o;
+        if (ra->digits != "auto") {
+            int n = 0;
+            try {
+                std::size_t used = 0;
+                n = std::stoi(ra->digits, &used);
+                if (used != ra->digits.size()) n = 0;
+            } catch (const std::exception&) {
+                n = 0;
+            }
+            if (n < 1 || n > 17)
+                throw std::invalid_argument(fmt::format("--digits {}: expected auto or a whole number from 1 to 17", ra->digits));
+            o.digits = n;
+        }
         if (!ra->baseline.empty()) o.baseline = ra->baseline;
         o.formats = analysis::parse_formats(ra->formats);
         o.figures = !ra->no_figures;
         o.comparisons = !ra->no_comparisons;
         o.transposed = ra->transpose;
+        o.html = !ra->no_html;
         o.alpha = ra->alpha;
         const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
         fmt::print("{}", out.markdown);

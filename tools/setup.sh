@@ -9,7 +9,8 @@ cd "$root"
 packages=(build-essential cmake git ca-certificates curl unzip ccache
           libeigen3-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libboost-math-dev gnuplot-nox
-          slurm-wlm munge parallel jq)  # the last four: the scale-out tests (tests/scale_out/)
+          slurm-wlm munge parallel jq  # the scale-out tests (tests/scale_out/)
+          chromium)                    # report.html in a browser (tests/scripts/html_report_chromium.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

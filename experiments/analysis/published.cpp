@@ -13,6 +13,7 @@
 
 #include "experiments/io/json_numbers.hpp"
 #include "experiments/io/output_files.hpp"
+#include "experiments/analysis/placement.hpp"
 
 namespace mh::analysis {
 namespace {
@@ -196,6 +197,15 @@ nlohmann::json comparison_json(const Comparison& c) {
     return j;
 }
 
+std::string study_settings(const Report& report) {
+    const auto& s = report.study;
+    std::string text = fmt::format("population {}, {:g} evaluations, {} runs, study seed {}", s.population, s.max_fes,
+                                   s.runs, s.seed.empty() ? "unknown" : s.seed);
+    for (const auto& [label, n] : s.own_population) text += fmt::format("; {}: population {}", label, n);
+    for (const auto& [label, fes] : s.own_max_fes) text += fmt::format("; {}: {:g} evaluations", label, fes);
+    return text;
+}
+
 ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::filesystem::path& table_file,
                                    const std::string& map_text, double alpha, const std::string& name) {
     const Report report = read_report(dir);
@@ -208,6 +218,24 @@ ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::
     out.json_file = root / (name + ".json");
     write_file_atomic(out.markdown_file, out.markdown);
     write_file_atomic(out.json_file, comparison_json(c).dump(1) + "\n");
+
+    // Our algorithms with no row of their own, placed among the published rows.
+    std::vector<std::string> unmatched;
+    for (const auto& label : report.study.algorithms) {
+        const bool matched = std::any_of(c.cells.begin(), c.cells.end(),
+                                         [&](const CellComparison& cell) { return cell.our_algorithm == label; });
+        const bool complete = std::all_of(table.functions.begin(), table.functions.end(),
+                                          [&](const std::string& fn) { return report.find(label, fn, c.dim) != nullptr; });
+        if (!matched && complete) unmatched.push_back(label);
+    }
+    if (!unmatched.empty()) {
+        const Placement p = place_among_published(report, table, c.dim, unmatched, study_settings(report));
+        out.placement_files = {root / (name + "_placement.md"), root / (name + "_placement.csv"),
+                               root / (name + "_placement.tex")};
+        write_file_atomic(out.placement_files[0], placement_markdown(p));
+        write_file_atomic(out.placement_files[1], placement_csv(p));
+        write_file_atomic(out.placement_files[2], placement_latex(p, "tab:" + name + "-placement"));
+    }
     return out;
 }
 

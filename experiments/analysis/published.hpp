@@ -50,8 +50,15 @@ nlohmann::json comparison_json(const Comparison& c);
 struct ComparisonOutputs {
     std::string markdown;
     std::filesystem::path markdown_file, json_file;
+    std::vector<std::filesystem::path> placement_files;  // NAME_placement.{md,csv,tex}, when written
 };
-// Reads DIR/report.json and the table, compares, writes DIR/NAME.md and DIR/NAME.json.
+
+// "population 100, 10000 evaluations, 30 runs, seed 2022" (and each
+// algorithm's own population or budget), for captions.
+std::string study_settings(const Report& report);
+// Reads DIR/report.json and the table, compares, writes DIR/NAME.md and
+// DIR/NAME.json; our algorithms without a row in the table are placed among
+// its rows in DIR/NAME_placement.{md,csv,tex} (placement.hpp).
 ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::filesystem::path& table_file,
                                    const std::string& map_text, double alpha, const std::string& name = "comparison");
 

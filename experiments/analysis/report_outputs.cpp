@@ -1,6 +1,8 @@
 // `mhbench report DIR` outputs (see report_outputs.hpp).
 #include "experiments/analysis/report_outputs.hpp"
 
+#include "experiments/analysis/html_report.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -44,7 +46,7 @@ ReportOutputs write_report_outputs(const std::filesystem::path& dir, const Repor
 
     for (int dim : report.dims()) {
         for (const TableStatistic which : {TableStatistic::mean, TableStatistic::std}) {
-            const TableModel t = build_table(report, st, dim, which);
+            const TableModel t = build_table(report, st, dim, which, options.digits);
             const std::string stem = fmt::format("{}_D{}", which == TableStatistic::mean ? "mean" : "std", dim);
             const std::string md = to_markdown(t, options.transposed);
             out.markdown += md + "\n";
@@ -56,6 +58,7 @@ ReportOutputs write_report_outputs(const std::filesystem::path& dir, const Repor
             put(root / "tables" / fmt::format("ranks_D{}.csv", dim), ranks_csv(st, report, dim));
         }
     }
+    if (has("csv")) put(root / "tables" / "runs.csv", runs_csv(report));
     put(root / "statistics.json", to_json(st, report).dump(1) + "\n");
 
     if (options.figures) {
@@ -76,8 +79,10 @@ ReportOutputs write_report_outputs(const std::filesystem::path& dir, const Repor
             const ComparisonOutputs c = write_comparison(dir, *table, q.map, q.alpha, q.name);
             out.files.push_back(c.markdown_file);
             out.files.push_back(c.json_file);
+            out.files.insert(out.files.end(), c.placement_files.begin(), c.placement_files.end());
             ++out.comparisons;
         }
+    if (options.html) out.files.push_back(write_html_report(dir, report, st, options.digits));
     return out;
 }
 

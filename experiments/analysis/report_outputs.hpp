@@ -20,6 +20,8 @@ struct ReportOptions {
     bool comparisons = true;  // the study's "published" comparisons (DIR/NAME.md, .json)
     bool transposed = false;  // problems as rows (default: the paper's layout, algorithms as rows)
     double alpha = 0.05;
+    bool html = true;  // DIR/report.html (html_report.hpp)
+    int digits = 0;  // significant digits in the tables; 0: as many as each problem needs (tables.hpp)
     FigureOptions figure_options;
 };
 

@@ -66,6 +66,7 @@ ResultRecord read_result(const JsonField& r) {
         const JsonField run = runs[i];
         RunRecord rec;
         rec.run = run["run"].integer();
+        if (run.has("seed")) rec.seed = run["seed"].value().is_string() ? run["seed"].string() : run["seed"].value().dump();
         rec.best_value = run["best_value"].number();
         rec.error = run["error"].number();
         rec.fes = run.has("fes") ? run["fes"].number() : 0;
@@ -130,11 +131,15 @@ Report parse_report(const nlohmann::json& j, const std::string& source) {
         rep.study.algorithms.push_back(algorithms[i]["label"].string());
         if (algorithms[i].has("max_fes"))
             rep.study.own_max_fes.emplace_back(rep.study.algorithms.back(), algorithms[i]["max_fes"].number());
+        if (algorithms[i].has("population"))
+            rep.study.own_population.emplace_back(rep.study.algorithms.back(), static_cast<int>(algorithms[i]["population"].integer()));
     }
     const JsonField problems = study["problems"];
     for (std::size_t i = 0; i < problems.size(); ++i) rep.study.problems.push_back(problems[i]["label"].string());
     rep.study.runs = study.has("runs") ? study["runs"].integer() : 0;
     rep.study.max_fes = study.has("max_fes") ? study["max_fes"].number() : 0;
+    rep.study.population = study.has("population") ? static_cast<int>(study["population"].integer()) : 0;
+    if (study.has("seed")) rep.study.seed = study["seed"].value().is_string() ? study["seed"].string() : study["seed"].value().dump();
     if (study.has("reference")) rep.study.reference = study["reference"].string();
     if (study.has("published")) {
         const JsonField pub = study["published"];

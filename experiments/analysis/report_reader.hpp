@@ -19,6 +19,7 @@ namespace mh::analysis {
 
 struct RunRecord {
     int run = 0;
+    std::string seed;  // as written ("0x..."); empty when the report has none
     double best_value = 0;
     double error = 0;
     double fes = 0;
@@ -57,6 +58,9 @@ struct StudyInfo {
     std::vector<std::string> problems;    // labels, study order
     int runs = 0;
     double max_fes = 0;
+    int population = 0;                                        // 0 when the report does not say
+    std::vector<std::pair<std::string, int>> own_population;  // (label, population) of algorithms with their own
+    std::string seed;                                          // the study seed as written
     std::optional<std::string> reference;
     std::vector<PublishedRequest> published;  // the study's "published" comparisons (docs/studies.md)
 };

@@ -1,6 +1,7 @@
 // Result tables (see tables.hpp).
 #include "experiments/analysis/tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -24,6 +25,13 @@ std::string markdown_arrow(const std::string& a) {
     if (a == "up") return "↑";
     if (a == "down") return "↓";
     if (a == "same") return "≈";
+    return "";
+}
+
+std::string html_arrow(const std::string& a) {
+    if (a == "up") return "&uarr;";
+    if (a == "down") return "&darr;";
+    if (a == "same") return "&asymp;";
     return "";
 }
 
@@ -83,12 +91,17 @@ void assign_places(std::vector<std::vector<TableCell>>& cells, std::size_t colum
 }
 
 std::string caption(const TableModel& t) {
-    std::string s = fmt::format("The {} of the final error, D = {}", statistic_name(t.statistic), t.dim);
+    std::string s = fmt::format("The {} of the final {}, D = {}", statistic_name(t.statistic),
+                                t.errors ? "error" : "best value (no known optimum)", t.dim);
     if (t.runs > 0) s += fmt::format(", {} runs", t.runs);
-    if (t.max_fes > 0) s += fmt::format(", {} evaluations", t.max_fes);
-    for (std::size_t k = 0; k < t.own_max_fes.size(); ++k)
-        s += fmt::format("{}{}: {}", k == 0 ? " (" : "; ", t.own_max_fes[k].first, t.own_max_fes[k].second);
-    if (!t.own_max_fes.empty()) s += ")";
+    if (t.max_fes > 0) s += fmt::format(", {:g} evaluations", t.max_fes);
+    if (t.population > 0) s += fmt::format(", population {}", t.population);
+    if (!t.seed.empty()) s += fmt::format(", study seed {}", t.seed);
+    std::vector<std::string> own;
+    for (const auto& [label, fes] : t.own_max_fes) own.push_back(fmt::format("{}: {:g} evaluations", label, fes));
+    for (const auto& [label, n] : t.own_population) own.push_back(fmt::format("{}: population {}", label, n));
+    for (std::size_t k = 0; k < own.size(); ++k) s += (k == 0 ? " (" : "; ") + own[k];
+    if (!own.empty()) s += ")";
     return s;
 }
 
@@ -128,6 +141,46 @@ std::string format_value(double v) {
     return fmt::format("{:.3e}", v);
 }
 
+std::string runs_csv(const Report& report) {
+    std::string s = "algorithm,problem,dim,run,seed,best,error,evaluations\n";
+    for (const auto& r : report.results)
+        for (const auto& run : r.runs)
+            s += fmt::format("{},{},{},{},{},{},{},{:.0f}\n", csv_field(r.algorithm), csv_field(r.problem), r.dim, run.run,
+                             run.seed, csv_number(run.best_value), csv_number(run.error), run.fes);
+    return s;
+}
+
+std::string format_value(double v, int digits) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    return fmt::format("{:.{}e}", v, std::max(digits, 1) - 1);
+}
+
+std::string latex_number(double v, int digits) {
+    if (std::isnan(v)) return "--";
+    if (std::isinf(v)) return v > 0 ? "$\\infty$" : "$-\\infty$";
+    if (v == 0) return "$0$";
+    const std::string e = format_value(v, digits);  // d.ddde+XX
+    const auto pos = e.find('e');
+    const int exponent = std::stoi(e.substr(pos + 1));
+    const std::string mantissa = e.substr(0, pos);
+    if (exponent == 0) return "$" + mantissa + "$";
+    return fmt::format("${}\\times10^{{{}}}$", mantissa, exponent);
+}
+
+int digits_to_distinguish(std::span<const double> values, int min_digits, int max_digits) {
+    for (int d = min_digits; d < max_digits; ++d) {
+        bool ok = true;
+        for (std::size_t i = 0; ok && i < values.size(); ++i)
+            for (std::size_t j = i + 1; ok && j < values.size(); ++j)
+                if (values[i] != values[j] && !std::isnan(values[i]) && !std::isnan(values[j]) &&
+                    format_value(values[i], d) == format_value(values[j], d))
+                    ok = false;
+        if (ok) return d;
+    }
+    return max_digits;
+}
+
 std::string place_name(int place) {
     switch (place) {
         case 1: return "1st";
@@ -137,13 +190,16 @@ std::string place_name(int place) {
     }
 }
 
-TableModel build_table(const Report& report, const StudyStatistics& st, int dim, TableStatistic which) {
+TableModel build_table(const Report& report, const StudyStatistics& st, int dim, TableStatistic which, int digits) {
     TableModel t;
     t.statistic = which;
     t.dim = dim;
     t.runs = report.study.runs;
     t.max_fes = report.study.max_fes;
     for (const auto& [label, fes] : report.study.own_max_fes) t.own_max_fes.emplace_back(label, fes);
+    t.population = report.study.population;
+    t.own_population = report.study.own_population;
+    t.seed = report.study.seed;
     t.baseline = st.baseline;
     t.alpha = st.alpha;
     t.problems = report.problems_at(dim);
@@ -175,6 +231,14 @@ TableModel build_table(const Report& report, const StudyStatistics& st, int dim,
         t.cells.push_back(std::move(row));
     }
     for (std::size_t j = 0; j < t.problems.size(); ++j) assign_places(t.cells, j);
+    t.errors = std::any_of(report.results.begin(), report.results.end(),
+                           [&](const ResultRecord& r) { return r.dim == dim && r.optimum.has_value(); });
+    for (std::size_t j = 0; j < t.problems.size(); ++j) {
+        std::vector<double> column;
+        for (const auto& row : t.cells)
+            if (row[j].present) column.push_back(row[j].value);
+        t.digits.push_back(digits > 0 ? digits : digits_to_distinguish(column));
+    }
 
     if (which == TableStatistic::mean) {
         for (const auto& alg : t.algorithms) {
@@ -204,14 +268,15 @@ struct Grid {
 
 struct Markup {
     std::string (*text)(const std::string&);
+    std::string (*number)(double, int);
     std::string (*arrow)(const std::string&);
     std::string first_open, first_close, second_open, second_close, third_open, third_close;
     std::string missing, counts_label;
 };
 
-std::string marked(const TableCell& c, const Markup& m) {
+std::string marked(const TableCell& c, int digits, const Markup& m) {
     if (!c.present) return m.missing;
-    std::string v = format_value(c.value);
+    std::string v = m.number(c.value, digits);
     if (c.place == 1) v = m.first_open + v + m.first_close;
     else if (c.place == 2) v = m.second_open + v + m.second_close;
     else if (c.place == 3) v = m.third_open + v + m.third_close;
@@ -236,7 +301,7 @@ Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
         if (ranks) g.header.push_back("Mean rank");
         for (std::size_t i = 0; i < t.algorithms.size(); ++i) {
             std::vector<std::string> row{alg_name(i)};
-            for (const auto& c : t.cells[i]) row.push_back(marked(c, m));
+            for (std::size_t j = 0; j < t.problems.size(); ++j) row.push_back(marked(t.cells[i][j], t.digits[j], m));
             if (extra) row.push_back(counts(i));
             if (ranks) row.push_back(rank(i));
             g.body.push_back(std::move(row));
@@ -247,7 +312,7 @@ Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
     for (std::size_t i = 0; i < t.algorithms.size(); ++i) g.header.push_back(alg_name(i));
     for (std::size_t j = 0; j < t.problems.size(); ++j) {
         std::vector<std::string> row{m.text(t.problems[j])};
-        for (std::size_t i = 0; i < t.algorithms.size(); ++i) row.push_back(marked(t.cells[i][j], m));
+        for (std::size_t i = 0; i < t.algorithms.size(); ++i) row.push_back(marked(t.cells[i][j], t.digits[j], m));
         g.body.push_back(std::move(row));
     }
     if (extra) {
@@ -266,7 +331,7 @@ Grid make_grid(const TableModel& t, bool transposed, const Markup& m) {
 }  // namespace
 
 std::string to_markdown(const TableModel& t, bool transposed) {
-    const Markup m{markdown_text, markdown_arrow, "**", "**", "_", "_", "<ins>", "</ins>", "—", "+/=/-"};
+    const Markup m{markdown_text, format_value, markdown_arrow, "**", "**", "_", "_", "<ins>", "</ins>", "—", "+/=/-"};
     const Grid g = make_grid(t, transposed, m);
     const auto line = [](const std::vector<std::string>& cells) {
         std::string s = "|";
@@ -283,28 +348,60 @@ std::string to_markdown(const TableModel& t, bool transposed) {
     return s;
 }
 
-std::string to_latex(const TableModel& t, bool transposed) {
-    const Markup m{latex_text, latex_arrow, "\\textbf{", "}", "\\textit{", "}", "\\underline{", "}", "--", "$+/=/-$"};
+std::string html_text(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string to_html(const TableModel& t, bool transposed) {
+    const Markup m{html_text, format_value, html_arrow, "<b>", "</b>", "<i>", "</i>", "<u>", "</u>", "&mdash;", "+/=/&minus;"};
+    const Grid g = make_grid(t, transposed, m);
+    const auto line = [](const std::vector<std::string>& cells, const char* tag) {
+        std::string s = "<tr>";
+        for (const auto& c : cells) s += fmt::format("<{}>{}</{}>", tag, c, tag);
+        return s + "</tr>\n";
+    };
+    std::string s = fmt::format("<table>\n<caption>{}.</caption>\n<thead>", html_text(caption(t)));
+    s += line(g.header, "th") + "</thead>\n<tbody>\n";
+    for (const auto& row : g.body) s += line(row, "td");
+    for (const auto& row : g.footer) s += line(row, "td");
+    s += "</tbody>\n</table>\n<p class=\"legend\">" + html_text(legend(t)) + "</p>\n";
+    if (const std::string f = friedman_line(t, false); !f.empty()) s += "<p class=\"legend\">" + html_text(f) + "</p>\n";
+    return s;
+}
+
+std::string to_latex(const TableModel& t, bool transposed, const std::string& label) {
+    const Markup m{latex_text, latex_number, latex_arrow, "\\textbf{", "}", "\\textit{", "}", "\\underline{", "}", "--", "$+/=/-$"};
     const Grid g = make_grid(t, transposed, m);
     const auto line = [](const std::vector<std::string>& cells) {
         std::string s;
         for (std::size_t j = 0; j < cells.size(); ++j) s += (j ? " & " : "") + cells[j];
         return s + " \\\\\n";
     };
-    std::string s = "% Generated by mhbench report. Needs no package beyond LaTeX itself.\n";
+    const std::string name =
+        label.empty() ? fmt::format("tab:{}-D{}", t.statistic == TableStatistic::mean ? "mean" : "std", t.dim) : label;
+    std::string s = "% Generated by mhbench report. Needs \\usepackage{booktabs}.\n";
     s += "\\begin{table}[htbp]\n\\centering\n\\scriptsize\n";
-    s += fmt::format("\\caption{{{}. {}}}\n", latex_text(caption(t)), latex_text(legend(t)));
-    s += "\\begin{tabular}{l" + std::string(g.header.size() - 1, 'r') + "}\n\\hline\n";
-    s += line(g.header) + "\\hline\n";
+    s += fmt::format("\\caption{{{}. {}}}\n\\label{{{}}}\n", latex_text(caption(t)), latex_text(legend(t)), name);
+    s += "\\begin{tabular}{l" + std::string(g.header.size() - 1, 'r') + "}\n\\toprule\n";
+    s += line(g.header) + "\\midrule\n";
     for (const auto& row : g.body) s += line(row);
-    s += "\\hline\n";
     if (!g.footer.empty()) {
+        s += "\\midrule\n";
         for (const auto& row : g.footer) s += line(row);
-        s += "\\hline\n";
     }
     if (const std::string f = friedman_line(t, true); !f.empty())
-        s += fmt::format("\\multicolumn{{{}}}{{l}}{{{}}} \\\\\n\\hline\n", g.header.size(), f);
-    s += "\\end{tabular}\n\\end{table}\n";
+        s += fmt::format("\\midrule\n\\multicolumn{{{}}}{{l}}{{{}}} \\\\\n", g.header.size(), f);
+    s += "\\bottomrule\n\\end{tabular}\n\\end{table}\n";
     return s;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,11 @@ struct TableModel {
     int runs = 0;
     double max_fes = 0;
     std::vector<std::pair<std::string, double>> own_max_fes;  // algorithms with their own budget (label, max_fes)
+    int population = 0;
+    std::vector<std::pair<std::string, int>> own_population;  // algorithms with their own population
+    std::string seed;                                         // the study seed
+    bool errors = true;      // false when no problem of the table has a known optimum: values are best values
+    std::vector<int> digits;  // significant digits per problem (column)
     std::string baseline;
     double alpha = 0.05;
     std::vector<std::string> algorithms;        // rows
@@ -44,21 +50,42 @@ struct TableModel {
 // Mean table arrows: the Wilcoxon sign of the algorithm against the baseline
 // (up = significantly lower errors). Std table arrows: the standard deviation
 // compared with the baseline's (up = smaller), as in the paper's Table 3.
-TableModel build_table(const Report& report, const StudyStatistics& stats, int dim, TableStatistic which);
+// `digits`: significant digits of every value, or 0 (auto): per problem as
+// many as it takes (4 to 10) to tell apart its values that differ
+// (digits_to_distinguish), so that F9's 2.293e+02 everywhere shows where the
+// algorithms really differ.
+TableModel build_table(const Report& report, const StudyStatistics& stats, int dim, TableStatistic which, int digits = 0);
 
 // transposed = false: the paper's layout (algorithms as rows, +/=/- and mean
 // rank as the last columns); true: problems as rows, +/=/- and mean rank as
 // the last rows.
 std::string to_markdown(const TableModel& t, bool transposed = false);
-std::string to_latex(const TableModel& t, bool transposed = false);
+// LaTeX: a booktabs table (\\usepackage{booktabs}) with \\label{label}
+// (default "tab:mean-D10" / "tab:std-D10"), numbers as $1.23\\times10^{4}$.
+std::string to_latex(const TableModel& t, bool transposed = false, const std::string& label = "");
+// An HTML <table> (with <caption>, legend and the Friedman line after it),
+// for report.html.
+std::string to_html(const TableModel& t, bool transposed = false);
+// Text for HTML: &, <, >, " escaped.
+std::string html_text(const std::string& s);
 // Long form, one line per (algorithm, problem) of `dim`: n, mean, std, median,
 // mean_place and std_place (1st/2nd/3rd or empty), the Wilcoxon p and sign.
 std::string results_csv(const Report& report, const StudyStatistics& stats, int dim);
+// One line per run of the report: algorithm, problem, dim, run, seed, best,
+// error, evaluations (numbers with 17 significant digits: they read back exactly).
+std::string runs_csv(const Report& report);
 // One line per algorithm: +/=/- counts and the Friedman mean rank of `dim`, with the test's values.
 std::string ranks_csv(const StudyStatistics& stats, const Report& report, int dim);
 
 // Number formatting used by every table: 3 significant decimals in scientific notation.
 std::string format_value(double v);
+// `digits` significant digits in scientific notation ("1.2346e+04" for 5).
+std::string format_value(double v, int digits);
+// The same number for LaTeX math: "$1.2346\\times10^{4}$" ("$0$" for zero).
+std::string latex_number(double v, int digits);
+// The fewest significant digits, from `min_digits` to `max_digits`, at which
+// the values of `values` that differ also differ in print (NaNs ignored).
+int digits_to_distinguish(std::span<const double> values, int min_digits = 4, int max_digits = 10);
 // "1st", "2nd", "3rd" or "" for other places.
 std::string place_name(int place);
 

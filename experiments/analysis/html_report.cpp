@@ -1,0 +1,132 @@
+#include "experiments/analysis/html_report.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "experiments/analysis/tables.hpp"
+#include "experiments/io/output_files.hpp"
+
+namespace mh::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// An SVG file as an element to inline: without its XML prolog and doctype.
+std::string inline_svg(const fs::path& f) {
+    std::string s = read_file(f);
+    const auto start = s.find("<svg");
+    return start == std::string::npos ? std::string() : s.substr(start);
+}
+
+std::vector<fs::path> files(const fs::path& dir, const std::string& ext) {
+    std::vector<fs::path> out;
+    if (!fs::is_directory(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() == ext && e.path().filename().string()[0] != '.')
+            out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+const char* kStyle = R"(
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1200px; padding: 0 1em; color: #222; }
+h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; margin-top: 2em; } h3 { margin-top: 1.5em; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }
+caption { caption-side: top; text-align: left; font-weight: bold; padding-bottom: 0.4em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; text-align: right; }
+th:first-child, td:first-child { text-align: left; }
+thead th { background: #f2f2f2; }
+.legend { font-size: 0.85em; color: #555; max-width: 60em; }
+.settings td, .settings th { text-align: left; vertical-align: top; }
+figure { display: inline-block; margin: 0.5em; vertical-align: top; }
+figure svg { max-width: 560px; height: auto; }
+figcaption { font-size: 0.8em; color: #555; }
+pre { background: #f7f7f7; padding: 0.8em; overflow-x: auto; font-size: 0.8em; }
+nav a { margin-right: 1em; }
+)";
+
+}  // namespace
+
+fs::path write_html_report(const fs::path& dir, const Report& report, const StudyStatistics& st, int digits) {
+    const fs::path root = fs::is_directory(dir) ? dir : dir.parent_path();
+    const nlohmann::json raw = nlohmann::json::parse(read_file(root / "report.json"));
+    const auto& study = raw.at("study");
+    std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+    h += fmt::format("<title>mhbench: {}</title>\n<style>{}</style>\n</head>\n<body>\n", html_text(report.study.name), kStyle);
+    h += fmt::format("<h1>mhbench study <code>{}</code></h1>\n", html_text(report.study.name));
+    if (study.contains("description") && study["description"].is_string())
+        h += "<p>" + html_text(study["description"].get<std::string>()) + "</p>\n";
+    h += "<nav><a href=\"#settings\">Settings</a><a href=\"#tables\">Tables</a><a href=\"#figures\">Figures</a>"
+         "<a href=\"#comparisons\">Comparisons</a></nav>\n";
+
+    // Settings.
+    h += "<h2 id=\"settings\">Settings</h2>\n<table class=\"settings\">\n";
+    for (const char* k : {"runs", "max_fes", "population", "seed", "reference"})
+        if (study.contains(k) && !study[k].is_null())
+            h += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", k,
+                             html_text(study[k].is_string() ? study[k].get<std::string>() : study[k].dump()));
+    std::string algs;
+    for (const auto& a : study.value("algorithms", nlohmann::json::array())) {
+        std::string line = fmt::format("{} = {}", html_text(a.value("label", "")), html_text(a.value("name", "")));
+        if (a.contains("params") && !a["params"].empty()) line += " " + html_text(a["params"].dump());
+        for (const char* own : {"max_fes", "population"})
+            if (a.contains(own)) line += fmt::format(", own {} {}", own, a[own].dump());
+        algs += line + "<br>";
+    }
+    h += "<tr><th>algorithms</th><td>" + algs + "</td></tr>\n";
+    std::string probs;
+    for (const auto& p : study.value("problems", nlohmann::json::array()))
+        probs += fmt::format("{} = {} D {}{}<br>", html_text(p.value("label", "")), html_text(p.value("id", "")),
+                             html_text(p.value("dims", nlohmann::json::array()).dump()),
+                             p.contains("bounds") && !p["bounds"].is_null() ? " box " + html_text(p["bounds"].dump()) : "");
+    h += "<tr><th>problems</th><td>" + probs + "</td></tr>\n";
+    if (raw.contains("environment"))
+        h += "<tr><th>environment</th><td><code>" + html_text(raw["environment"].dump()) + "</code></td></tr>\n";
+    h += "</table>\n";
+
+    // Tables and statistics.
+    h += "<h2 id=\"tables\">Tables and statistics</h2>\n";
+    for (int dim : report.dims()) {
+        h += fmt::format("<h3>D = {}</h3>\n", dim);
+        for (const TableStatistic which : {TableStatistic::mean, TableStatistic::std})
+            h += to_html(build_table(report, st, dim, which, digits));
+    }
+
+    // Figures.
+    h += "<h2 id=\"figures\">Figures</h2>\n";
+    const auto svgs = files(root / "figures", ".svg");
+    if (svgs.empty()) h += "<p>No figures (written with --no-figures, or gnuplot is missing).</p>\n";
+    for (const auto& f : svgs)
+        h += "<figure>" + inline_svg(f) + "<figcaption>" + html_text(f.stem().string()) + "</figcaption></figure>\n";
+
+    // Comparisons with published tables (and placements) in the folder.
+    h += "<h2 id=\"comparisons\">Comparisons with published tables</h2>\n";
+    bool any = false;
+    for (const auto& q : report.study.published) {
+        for (const auto& f : {root / (q.name + ".md"), root / (q.name + "_placement.md")}) {
+            if (!fs::exists(f)) continue;
+            h += "<h3>" + html_text(f.filename().string()) + "</h3>\n<pre>" + html_text(read_file(f)) + "</pre>\n";
+            any = true;
+        }
+    }
+    if (!any) h += "<p>The study asks for none (its <code>published</code> field).</p>\n";
+    h += "</body>\n</html>\n";
+    const fs::path out = root / "report.html";
+    write_file_atomic(out, h);
+    return out;
+}
+
+}  // namespace mh::analysis
