@@ -26,5 +26,5 @@ PY
 test -s "$tmp/out/tables/mean_D5.md" || { ls -R "$tmp/out"; echo "no tables written" >&2; exit 1; }
 ctest --test-dir "$tmp/build" -R MyOpt --output-on-failure | tail -3
 # Its own test ran, and the conformance tests ran on it.
-n=$(ctest --test-dir "$tmp/build" -N -R MyOpt | grep -c "Test #") || true
+n=$(ctest --test-dir "$tmp/build" -N -R MyOpt | grep -cE "Test +#") || true
 [ "$n" -ge 8 ] || { echo "expected the conformance tests on MyOpt, found $n" >&2; exit 1; }
