@@ -81,7 +81,7 @@ fs::path write_html_report(const fs::path& dir, const Report& report, const Stud
     std::string algs;
     for (const auto& a : study.value("algorithms", nlohmann::json::array())) {
         std::string line = fmt::format("{} = {}", html_text(a.value("label", "")), html_text(a.value("name", "")));
-        if (a.contains("params") && !a["params"].empty()) line += " " + html_text(a["params"].dump());
+        if (a.contains("params") && !a["params"].empty()) line += fmt::format(" {}", html_text(a["params"].dump()));
         for (const char* own : {"max_fes", "population"})
             if (a.contains(own)) line += fmt::format(", own {} {}", own, a[own].dump());
         algs += line + "<br>";

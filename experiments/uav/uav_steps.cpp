@@ -64,7 +64,10 @@ StepReplay replay_steps(const std::filesystem::path& dir, double short_below) {
             const CostTerms b = cost.terms(std::vector<double>{cp.motion.l_max, lg.decision.theta, lg.decision.phi});
             std::string cls;
             for (const auto& [v, name] : {std::pair{b.c2, "C2"}, {b.c3, "C3"}, {b.c4, "C4"}, {b.c5, "C5"}, {b.c6, "C6"}})
-                if (v > 0) cls += (cls.empty() ? "" : "+") + std::string(name);
+                if (v > 0) {
+                    if (!cls.empty()) cls += '+';
+                    cls += name;
+                }
             if (cls.empty()) cls = b.total < a.total ? "none: full step cheaper" : "none: C1 prefers shorter";
             ++out.classes[rec.algorithm][cls];
             ++out.classes["all"][cls];
