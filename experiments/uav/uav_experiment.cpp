@@ -22,6 +22,7 @@
 #include "experiments/uav/uav_figures.hpp"
 #include "experiments/uav/uav_report.hpp"
 #include "optimizers/optimizer.hpp"
+#include "optimizers/printable.hpp"
 #include "optimizers/rng.hpp"
 
 namespace mh::uav {
@@ -88,7 +89,9 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
     for (const auto& [k, v] : j.items()) {
         if (common.count(k)) continue;
         if (s.kind == "uav-scenario" && scenario_only.count(k)) continue;
-        bad(source, k, fmt::format("unknown field for a {} study", s.kind));
+        std::vector<std::string> allowed(common.begin(), common.end());
+        if (s.kind == "uav-scenario") allowed.insert(allowed.end(), scenario_only.begin(), scenario_only.end());
+        bad(source, k, fmt::format("{} of a {} study", analysis::unknown_field_message(k, allowed), s.kind));
     }
     s.name = get_string(j, source, "name", s.kind);
     if (s.kind == "uav-scenario") {
@@ -103,10 +106,11 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
             for (const auto& m : j["missions"]) {
                 if (!m.is_number_integer() || m.get<int>() < 1 || m.get<int>() > 4)
                     bad(source, "missions", "entries must be integers 1..4");
+                if (std::find(s.missions.begin(), s.missions.end(), m.get<int>()) != s.missions.end())
+                    bad(source, "missions", fmt::format("mission {} is given twice", m.get<int>()));
                 s.missions.push_back(m.get<int>());
             }
             std::sort(s.missions.begin(), s.missions.end());
-            s.missions.erase(std::unique(s.missions.begin(), s.missions.end()), s.missions.end());
         }
         try {
             s.dilation_window = parse_dilation_window(get_string(j, source, "dilation_window", "square"));
@@ -216,27 +220,20 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
 }
 
 UavStudy load_uav_study(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study file", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
+    analysis::JsonLineMap lines;
     json j;
     try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+        j = analysis::load_json_file(file, analysis::kInputFileLimits, &lines);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
     }
-    const analysis::JsonLineMap lines(text);  // refers to `text`
     return uav_study_from_json(j, file.string(), &lines);
 }
 
 bool is_uav_study_file(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) return false;
     try {
-        return is_uav_study(json::parse(in));
-    } catch (const json::exception&) {
+        return is_uav_study(analysis::load_json_file(file, analysis::kInputFileLimits));
+    } catch (const std::exception&) {
         return false;
     }
 }
@@ -565,19 +562,83 @@ void draw_figures(const UavStudy& study, const World& w, const std::vector<json>
 
 }  // namespace
 
+namespace {
+
+// The study with the run's output options applied (--paper-tables,
+// --trajectories), every option checked: called before anything is written
+// or flown. Throws std::invalid_argument.
+UavStudy with_options(const UavStudy& study, const UavRunOptions& options) {
+    if (options.out.empty()) throw std::invalid_argument("a UAV study needs --out DIR");
+    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+        throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
+    if (options.shards > 1 && study.kind == "uav-pursuit")
+        throw std::invalid_argument("--shard: a pursuit study is one simulation per algorithm: it has no shards");
+    UavStudy s = study;
+    if (!options.paper_tables.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(options.paper_tables, ec))
+            throw std::invalid_argument(fmt::format("--paper-tables {}: no such file", printable(options.paper_tables)));
+        (void)analysis::load_json_file(options.paper_tables, analysis::kInputFileLimits);
+        s.paper_tables = options.paper_tables;
+    }
+    if (!options.trajectories.empty()) {
+        s.trajectories.clear();
+        if (options.trajectories == "all") {
+            s.trajectories = {"*"};
+        } else if (options.trajectories != "none") {
+            std::stringstream ss(options.trajectories);
+            std::string label;
+            while (std::getline(ss, label, ',')) {
+                const bool known = std::any_of(s.algorithms.begin(), s.algorithms.end(),
+                                               [&](const UavAlgorithm& a) { return a.label == label; });
+                if (!known)
+                    throw std::invalid_argument(fmt::format("--trajectories: '{}' is not an algorithm of the study "
+                                                            "(give all, none or labels of its algorithms)",
+                                                            printable(label)));
+                if (std::find(s.trajectories.begin(), s.trajectories.end(), label) != s.trajectories.end())
+                    throw std::invalid_argument(fmt::format("--trajectories: '{}' is given twice", printable(label)));
+                s.trajectories.push_back(label);
+            }
+        }
+    }
+    return s;
+}
+
+// The world's fingerprint (the FNV-1a 64 of its physical and planning DGMs,
+// as the manifest gives them): DIR/world.json. Worlds are generated, not read
+// from files, so this changes only with the generator; a resume or merge
+// across such a change would mix flights over two worlds and is refused.
+json world_fingerprint(const World& w) {
+    return {{"physical", fmt::format("{:016x}", dgm_checksum(*w.physical))},
+            {"planning", fmt::format("{:016x}", dgm_checksum(*w.planning))}};
+}
+
+void check_world(const std::filesystem::path& dir, const json& now, const std::string& what) {
+    const auto file = dir / "world.json";
+    if (!std::filesystem::exists(file)) return;
+    const json then = analysis::load_json_file(file);
+    if (then != now)
+        throw std::invalid_argument(fmt::format("{}: the flights in {} were flown over another world ({} records "
+                                                "DGM checksums {}, this build generates {})",
+                                                what, dir.string(), file.string(), then.dump(), now.dump()));
+}
+
+}  // namespace
+
 UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     namespace fs = std::filesystem;
-    if (options.out.empty()) throw std::invalid_argument("a UAV study needs --out DIR");
+    const UavStudy s = with_options(study, options);
     fs::create_directories(options.out);
+    const analysis::DirectoryLock lock(options.out);
+    analysis::remove_stale_temporaries(options.out);
     const fs::path study_file = options.out / "uav_study.json";
     const fs::path log_file = options.out / "flights.jsonl";
     if (fs::exists(study_file)) {
-        std::ifstream in(study_file);
         json old;
         try {
-            old = json::parse(in);
-        } catch (const json::parse_error&) {
+            old = analysis::load_json_file(study_file);
+        } catch (const std::runtime_error&) {
             old = nullptr;
         }
         if (old != study.document) {
@@ -592,6 +653,9 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 
     World w = build_world(study.scenario, study.dilation_window);
     w.params.cost = study_cost(study, w.params.cost);  // what the planner and the manifest use
+    const json world = world_fingerprint(w);
+    check_world(options.out, world, "refusing to resume");
+    write_file_atomic(options.out / "world.json", world.dump(2) + "\n");
     std::vector<json> records = read_log(log_file);
     std::set<std::string> done;
     for (const auto& r : records)
@@ -599,10 +663,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 
     const std::vector<FlightTask> tasks = flight_tasks(study);
     const bool pursuit = study.kind == "uav-pursuit";
-    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
-        throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
-    if (options.shards > 1 && pursuit)
-        throw std::invalid_argument("a pursuit study is one simulation per algorithm: it has no shards");
     std::vector<FlightTask> pending;
     for (std::size_t k = 0; k < tasks.size(); ++k)
         if (static_cast<int>(k % static_cast<std::size_t>(options.shards)) == options.shard && !done.count(tasks[k].key))
@@ -618,7 +678,10 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
         std::mutex err_mutex;
         std::string error;
         int finished = 0;
-        const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+        // No more threads than flights to fly.
+        const int threads = static_cast<int>(std::clamp<std::size_t>(
+            static_cast<std::size_t>(options.threads > 0 ? options.threads : omp_get_max_threads()), 1,
+            std::max<std::size_t>(pending.size(), 1)));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
         for (std::size_t k = 0; k < pending.size(); ++k) {
             {
@@ -682,23 +745,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                      sum.flights_missing, tasks.size(), log_file.string().c_str());
         return sum;
     }
-    UavStudy s = study;
-    if (!options.paper_tables.empty()) s.paper_tables = options.paper_tables;
-    if (!options.trajectories.empty()) {
-        s.trajectories.clear();
-        if (options.trajectories == "all") {
-            s.trajectories = {"*"};
-        } else if (options.trajectories != "none") {
-            std::stringstream ss(options.trajectories);
-            std::string label;
-            while (std::getline(ss, label, ',')) {
-                const bool known = std::any_of(s.algorithms.begin(), s.algorithms.end(),
-                                               [&](const UavAlgorithm& a) { return a.label == label; });
-                if (!known) throw std::invalid_argument(fmt::format("--trajectories: '{}' is not an algorithm of the study", label));
-                s.trajectories.push_back(label);
-            }
-        }
-    }
     write_uav_outputs(s, w, keep, options.out);
     if (options.figures) draw_figures(s, w, keep, options.out);
     json timing = {{"flights_total", sum.flights_total},
@@ -714,13 +760,13 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 
 UavStudy read_uav_study_dir(const std::filesystem::path& dir) {
     const auto file = dir / "uav_study.json";
-    std::ifstream in(file);
-    if (!in) throw std::invalid_argument(fmt::format("{}: no such file (not the output directory of a UAV study)", file.string()));
+    if (!std::filesystem::exists(file))
+        throw std::invalid_argument(fmt::format("{}: no such file (not the output directory of a UAV study)", file.string()));
     json doc;
     try {
-        doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+        doc = analysis::load_json_file(file);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
     }
     // The normalised document spells out fields a pursuit study file may not have.
     json j = doc;
@@ -742,6 +788,9 @@ UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs
         if (read_uav_study_dir(dir).document != study.document)
             throw std::invalid_argument(fmt::format("merge: {} holds a different study than {} (uav_study.json differs)",
                                                     dir.string(), inputs.front().string()));
+        if (fs::exists(dir / "world.json") && fs::exists(inputs.front() / "world.json"))
+            check_world(dir, analysis::load_json_file(inputs.front() / "world.json"),
+                        fmt::format("merge: {} and {} differ", inputs.front().string(), dir.string()));
         for (auto& r : read_log(dir / "flights.jsonl")) {
             const std::string key = r.value("key", "");
             json result = r;
@@ -769,13 +818,17 @@ UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs
     if (flights.size() != total)
         throw std::invalid_argument(fmt::format("merge: the logs hold {} flights that are no task of study {}",
                                                 flights.size() - total, study.name));
+    (void)with_options(study, options);  // the options are checked before anything is written
     fs::create_directories(options.out);
-    if (fs::exists(options.out / "uav_study.json") && read_uav_study_dir(options.out).document != study.document)
-        throw std::invalid_argument(fmt::format("merge: {} holds another study", options.out.string()));
-    std::string log;
-    for (const auto& [key, r] : flights) log += r.dump() + "\n";
-    write_file_atomic(options.out / "uav_study.json", study.document.dump(2) + "\n");
-    write_file_atomic(options.out / "flights.jsonl", log);
+    {
+        const analysis::DirectoryLock lock(options.out);
+        if (fs::exists(options.out / "uav_study.json") && read_uav_study_dir(options.out).document != study.document)
+            throw std::invalid_argument(fmt::format("merge: {} holds another study", options.out.string()));
+        std::string log;
+        for (const auto& [key, r] : flights) log += r.dump() + "\n";
+        write_file_atomic(options.out / "uav_study.json", study.document.dump(2) + "\n");
+        write_file_atomic(options.out / "flights.jsonl", log);
+    }  // run_uav_study takes the lock again
     UavRunOptions o = options;
     o.shard = 0;
     o.shards = 1;
