@@ -21,9 +21,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/analysis/report_reader.hpp"
 #include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
-#include "experiments/analysis/report_reader.hpp"
 #include "experiments/study/seeding.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/printable.hpp"
