@@ -429,7 +429,7 @@ namespace {
 // Every study file shipped under experiments/ parses and validates.
 TEST(StudyFiles, AllShippedStudiesAreValid) {
     int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::string(mh::test::source_dir()) + "/experiments")) {
+    for (const auto& e : std::filesystem::directory_iterator(std::string(mh::test::source_dir()) + "/experiments/studies")) {
         if (e.path().extension() != ".json") continue;
         SCOPED_TRACE(e.path().string());
         if (mh::uav::is_uav_study_file(e.path())) {  // "kind": "uav-...": the UAV experiments' own format
