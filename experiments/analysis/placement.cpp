@@ -12,36 +12,6 @@
 namespace mh::analysis {
 namespace {
 
-std::string md_text(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '|' || c == '*' || c == '_' || c == '\\' || c == '<' || c == '`') out += '\\';
-        out += c;
-    }
-    return out;
-}
-
-std::string tex_text(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '_': case '&': case '%': case '#': case '$': case '{': case '}': out += '\\'; out += c; break;
-            case '~': out += "\\textasciitilde{}"; break;
-            case '^': out += "\\textasciicircum{}"; break;
-            case '\\': out += "\\textbackslash{}"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-}
-
 std::string caption(const Placement& p) {
     std::vector<std::string> ours;
     for (std::size_t r = 0; r < p.rows.size(); ++r)
@@ -123,8 +93,8 @@ Placement place_among_published(const Report& report, const PublishedTable& tabl
 
 std::string placement_markdown(const Placement& p) {
     const auto digits = column_digits(p);
-    std::string s = fmt::format("**Table.** {}.\n\n| algorithm |", md_text(caption(p)));
-    for (const auto& f : p.functions) s += " " + md_text(f) + " |";
+    std::string s = fmt::format("**Table.** {}.\n\n| algorithm |", markdown_text(caption(p)));
+    for (const auto& f : p.functions) s += " " + markdown_text(f) + " |";
     s += " mean rank | place |\n|---|" + std::string(p.functions.size() * 4, '-') + "---|---|\n";
     std::vector<std::size_t> order(p.rows.size());
     for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
@@ -132,7 +102,7 @@ std::string placement_markdown(const Placement& p) {
     std::vector<std::size_t> place(p.rows.size());
     for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = k + 1;
     for (std::size_t r = 0; r < p.rows.size(); ++r) {
-        s += "| " + (p.ours[r] ? "**" + md_text(p.rows[r]) + "** (ours)" : md_text(p.rows[r])) + " |";
+        s += "| " + (p.ours[r] ? "**" + markdown_text(p.rows[r]) + "** (ours)" : markdown_text(p.rows[r])) + " |";
         for (std::size_t f = 0; f < p.functions.size(); ++f) {
             const bool best = std::all_of(p.rank.begin(), p.rank.end(), [&](const auto& row) { return row[f] >= p.rank[r][f]; });
             std::string v = format_value(p.mean[r][f], digits[f]);
@@ -160,14 +130,14 @@ std::string placement_csv(const Placement& p) {
 std::string placement_latex(const Placement& p, const std::string& label) {
     const auto digits = column_digits(p);
     std::string s = "% Needs \\usepackage{booktabs}.\n\\begin{table}[htbp]\n\\centering\n\\scriptsize\n";
-    s += fmt::format("\\caption{{{}.}}\n\\label{{{}}}\n", tex_text(caption(p)), label);
+    s += fmt::format("\\caption{{{}.}}\n\\label{{{}}}\n", latex_text(caption(p)), label);
     s += "\\begin{tabular}{l" + std::string(p.functions.size() + 1, 'r') + "}\n\\toprule\n";
     s += "Algorithm";
-    for (const auto& f : p.functions) s += " & " + tex_text(f);
+    for (const auto& f : p.functions) s += " & " + latex_text(f);
     s += " & Mean rank \\\\\n\\midrule\n";
     for (std::size_t r = 0; r < p.rows.size(); ++r) {
         if (r > 0 && p.ours[r] && !p.ours[r - 1]) s += "\\midrule\n";
-        s += p.ours[r] ? "\\textbf{" + tex_text(p.rows[r]) + "} (ours)" : tex_text(p.rows[r]);
+        s += p.ours[r] ? "\\textbf{" + latex_text(p.rows[r]) + "} (ours)" : latex_text(p.rows[r]);
         for (std::size_t f = 0; f < p.functions.size(); ++f) {
             const bool best = std::all_of(p.rank.begin(), p.rank.end(), [&](const auto& row) { return row[f] >= p.rank[r][f]; });
             const std::string v = latex_number(p.mean[r][f], digits[f]);

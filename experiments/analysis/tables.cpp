@@ -42,6 +42,8 @@ std::string latex_arrow(const std::string& a) {
     return "";
 }
 
+}  // namespace
+
 // Markdown text in a table cell: escape the characters that end or format a cell.
 std::string markdown_text(const std::string& s) {
     std::string out;
@@ -75,6 +77,8 @@ std::string csv_field(const std::string& s) {
     }
     return out + "\"";
 }
+
+namespace {
 
 std::string csv_number(double v) { return fmt::format("{:.17g}", v); }
 

@@ -69,6 +69,10 @@ std::string to_latex(const TableModel& t, bool transposed = false, const std::st
 std::string to_html(const TableModel& t, bool transposed = false);
 // Text for HTML: &, <, >, " escaped.
 std::string html_text(const std::string& s);
+// Text in a Markdown table cell, in LaTeX, in a CSV field (quoted when needed).
+std::string markdown_text(const std::string& s);
+std::string latex_text(const std::string& s);
+std::string csv_field(const std::string& s);
 // Long form, one line per (algorithm, problem) of `dim`: n, mean, std, median,
 // mean_place and std_place (1st/2nd/3rd or empty), the Wilcoxon p and sign,
 // the runs whose final best lies outside the box and the mean in-box best
