@@ -284,6 +284,8 @@ TEST(Placement, AmongThePublishedRowsByHand) {
     // Each column has as many digits as it needs to tell its means apart: 4 here
     // (F1: 3.005, 3.010, 3.001, 3.000 e+02; F2: 4.100, 4.010, 4.060, 4.065 e+02).
     EXPECT_NE(md.find("| **Ours1** (ours) | **3.000e+02** (1) | 4.065e+02 (3) | 2.00 | 1 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| Theirs1 | 3.001e+02 (2) | 4.060e+02 (2) | 2.00 | 1 |"), std::string::npos) << md;  // a shared place
+    EXPECT_NE(md.find("| algorithm | F1 | F2 | mean rank | place |\n|---|---:|---:|---:|---:|\n"), std::string::npos) << md;
     const std::string tex = placement_latex(p, "tab:x");
     EXPECT_NE(tex.find("\\label{tab:x}"), std::string::npos);
     EXPECT_NE(tex.find("\\toprule"), std::string::npos);

@@ -274,7 +274,8 @@ TEST_F(Runner, RefusesAChangeToTheSettingsOfExistingRunsUnlessForced) {
     const std::vector<std::pair<std::string, std::function<void(mh::Study&)>>> changes = {
         {"field 'seed'", [](mh::Study& s) { s.seed = 43; }},
         {"field 'algorithms.Hill-small.population'", [](mh::Study& s) { s.population = 12; }},
-        {"field 'algorithms.Hill-small.max_fes'", [](mh::Study& s) { s.algorithms[1].max_fes = 400, s.algorithms[1].checkpoints = std::vector<long long>{1, 400}; }},
+        {"field 'algorithms.Hill-small.max_fes'", [](mh::Study& s) { s.algorithms[1].max_fes = 400, s.algorithms[1].checkpoints = s.checkpoints; }},
+        {"field 'algorithms.Hill-small.checkpoints'", [](mh::Study& s) { s.checkpoints = {1, 300}; }},
         {"field 'algorithms.Hill-small.params.step'", [](mh::Study& s) { s.algorithms[1].params["step"] = "0.06"; }},
         {"field 'algorithms.Hill-small.optimizer'", [](mh::Study& s) { s.algorithms[1].name = "RandomSearch", s.algorithms[1].params.clear(); }},
         {"field 'problems.F2.bounds'", [](mh::Study& s) { s.problems[1].bounds = std::pair{-50.0, 50.0}; }},
@@ -435,7 +436,7 @@ TEST(RunnerBudgets, AnAlgorithmsOwnBudgetPopulationAndCheckpoints) {
     mh::analysis::ReportOptions o;
     o.figures = false;
     const std::string md = mh::analysis::write_report_outputs(dir, o).markdown;
-    EXPECT_NE(md.find("300 evaluations (RS-long: 750; RS-own: 400)"), std::string::npos) << md;
+    EXPECT_NE(md.find("300 evaluations, population 10, study seed 5 (RS-long: 750 evaluations; RS-own: 400 evaluations; RS-long: population 3)"), std::string::npos) << md;
     fs::remove_all(dir.parent_path());
 }
 

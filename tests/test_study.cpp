@@ -447,8 +447,12 @@ TEST(RunLog, CheckFindsMissingDuplicateConflictingAndForeignRuns) {
     c = mh::check_run_log(s, bad);
     EXPECT_EQ(c.duplicates, std::vector<std::string>{"RandomSearch/F1/2/1"});
     EXPECT_EQ(c.conflicts, std::vector<std::string>{"RandomSearch/F1/2/2"});
-    ASSERT_EQ(c.foreign.size(), 3u);
-    EXPECT_NE(c.foreign[2].find("other parameter values"), std::string::npos) << c.foreign[2];
+    // `other` (problem F2) is no task of this study: a run of an entry removed
+    // from a grown study, kept and not reported; the other two have a task's
+    // key but another seed or parameters.
+    ASSERT_EQ(c.foreign.size(), 2u);
+    EXPECT_EQ(c.hidden, 1u);
+    EXPECT_NE(c.foreign[1].find("other parameter values"), std::string::npos) << c.foreign[1];
     EXPECT_FALSE(c.complete());
     c = mh::check_run_log(s, {recs[0], recs[2]});
     EXPECT_EQ(c.missing, std::vector<std::string>{"RandomSearch/F1/2/1"});

@@ -95,12 +95,14 @@ std::string placement_markdown(const Placement& p) {
     const auto digits = column_digits(p);
     std::string s = fmt::format("**Table.** {}.\n\n| algorithm |", markdown_text(caption(p)));
     for (const auto& f : p.functions) s += " " + markdown_text(f) + " |";
-    s += " mean rank | place |\n|---|" + std::string(p.functions.size() * 4, '-') + "---|---|\n";
-    std::vector<std::size_t> order(p.rows.size());
-    for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
-    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return p.mean_rank[a] < p.mean_rank[b]; });
-    std::vector<std::size_t> place(p.rows.size());
-    for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = k + 1;
+    s += " mean rank | place |\n|---|";
+    for (std::size_t f = 0; f < p.functions.size(); ++f) s += "---:|";
+    s += "---:|---:|\n";
+    // The place by mean rank; rows with equal mean ranks share it ("1224").
+    std::vector<std::size_t> place(p.rows.size(), 1);
+    for (std::size_t r = 0; r < p.rows.size(); ++r)
+        for (std::size_t q = 0; q < p.rows.size(); ++q)
+            if (p.mean_rank[q] < p.mean_rank[r]) ++place[r];
     for (std::size_t r = 0; r < p.rows.size(); ++r) {
         s += "| " + (p.ours[r] ? "**" + markdown_text(p.rows[r]) + "** (ours)" : markdown_text(p.rows[r])) + " |";
         for (std::size_t f = 0; f < p.functions.size(); ++f) {
