@@ -226,7 +226,8 @@ ComparisonOutputs write_comparison(const std::filesystem::path& dir, const std::
                                          [&](const CellComparison& cell) { return cell.our_algorithm == label; });
         const bool complete = std::all_of(table.functions.begin(), table.functions.end(),
                                           [&](const std::string& fn) { return report.find(label, fn, c.dim) != nullptr; });
-        if (!matched && complete) unmatched.push_back(label);
+        // A label that names a row of the table is that algorithm (mapped to another of ours here).
+        if (!matched && complete && !table.mean.count(label)) unmatched.push_back(label);
     }
     if (!unmatched.empty()) {
         const Placement p = place_among_published(report, table, c.dim, unmatched, study_settings(report));
