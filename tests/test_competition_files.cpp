@@ -182,8 +182,33 @@ TEST(CompetitionFiles, WriterRoundTripAndRefusals) {
     EXPECT_EQ(back.at(16, 0), 123457.0);
     EXPECT_EQ(back.at(15, 0), 1e-8);
     EXPECT_EQ(c::thresholded(back.at(15, 0)), 0.0);
-    const auto lossless = c::parse_result_file(c::format_result_file(m, 1000000, "t.txt", true), "t.txt");
+    const auto lossless = c::parse_result_file(c::format_result_file(m, 1000000, "t.txt", c::kLosslessDigits), "t.txt");
     EXPECT_EQ(lossless.v, m.v);
+    // Other precisions (--digits N): fields of N + 8 characters, the values as
+    // printed with N significant digits; the counts of row 17 stay exact.
+    for (int digits : {6, 7, 9}) {
+        const auto t = c::format_result_file(m, 1000000, "t.txt", digits);
+        EXPECT_EQ(t.size(), 17u * (30u * static_cast<std::size_t>(digits + 8) + 1)) << digits;
+        const auto b = c::parse_result_file(t, "t.txt");
+        for (int row = 0; row < 17; ++row)
+            for (int r = 0; r < 30; ++r)
+                EXPECT_EQ(b.at(row, r), std::stod(fmt::format("{:.{}e}", m.at(row, r), digits - 1))) << digits;
+        EXPECT_EQ(b.at(16, 0), 123457.0);
+        EXPECT_EQ(c::digits_of_format(c::number_format_of(digits)), digits);
+    }
+    EXPECT_EQ(c::format_result_file(m, 1000000, "t.txt", 6).substr(0, 14), fmt::format("{:14.5e}", m.at(0, 0)));
+    EXPECT_EQ(c::number_format_of(8), "%16.7e");
+    EXPECT_EQ(c::number_format_of(17), "%25.16e");
+    EXPECT_EQ(c::number_format_of(6), "%14.5e");
+    EXPECT_EQ(c::digits_of_format("%16.7e"), 8);
+    EXPECT_EQ(c::digits_of_format("%f"), std::nullopt);
+    // F9's in-box floor as the 6-digit entries print it, and at 7 and 8 digits.
+    EXPECT_EQ(c::round_to_digits(229.28438000402, 6), 229.284);
+    EXPECT_EQ(c::round_to_digits(229.28438000402, 7), 229.2844);
+    EXPECT_EQ(c::round_to_digits(229.28438000402, 8), 229.28438);
+    EXPECT_EQ(c::round_to_digits(1e-8, 6), 1e-8);
+    EXPECT_THROW(c::format_result_file(m, 1000000, "t.txt", 5), std::invalid_argument);
+    EXPECT_THROW(c::format_result_file(m, 1000000, "t.txt", 18), std::invalid_argument);
     auto bad = m;
     bad.at(4, 7) = std::nan("");
     EXPECT_THROW(c::format_result_file(bad, 1000000, "t.txt"), std::invalid_argument);

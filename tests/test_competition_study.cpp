@@ -5,11 +5,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "experiments/harness/competition_export.hpp"
+#include "experiments/analysis/statistics.hpp"
 #include "experiments/competition/leaderboard.hpp"
+#include "experiments/competition/sidecar.hpp"
 #include "experiments/study/competition_protocol.hpp"
 #include "experiments/suites/problems.hpp"
 #include "experiments/harness/runner.hpp"
@@ -159,6 +163,10 @@ TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
         r.fes = hit ? fe_term : c::max_fes(t.dim);
         r.error = r.trace.back().best_error;
         r.protocol = mh::RunProtocol{"cec2022_competition", c::max_fes(t.dim), 1e-8, 0, fe_term};
+        // Where the best lies: outside the box in runs 3, 8, 13, ... of F9
+        // (their best in-box error 229.28438), inside everywhere else.
+        r.best_in_box = !(t.problem == 8 && t.run % 5 == 2);
+        r.in_box_error = *r.best_in_box ? r.error : 229.28438;
         records.push_back(r);
     }
     const auto dir = fs::temp_directory_path() / fmt::format("mh_competition_export_{}", ::getpid());
@@ -174,8 +182,48 @@ TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
     }
     EXPECT_FALSE(fs::exists(dir));  // nothing half-written
     const auto files = c::export_competition(records, c::setting_of(s), dir);
-    EXPECT_EQ(files.size(), 25u);
+    EXPECT_EQ(files.size(), 27u);  // 24 files, the side-car, the statistics (md, csv)
     EXPECT_TRUE(fs::exists(dir / "NL-SHADE-LBC-mhbench_7_20.txt"));
+    // The side-car carries the out-of-box facts per cell.
+    const auto sc = c::read_sidecar(dir / "NL-SHADE-LBC-mhbench.cec2022.json");
+    ASSERT_TRUE(sc.best_outside_box && sc.in_box_error);
+    EXPECT_EQ((*sc.best_outside_box)[0], (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 0, 6, 0, 0, 0}));
+    EXPECT_EQ((*sc.best_outside_box)[1][8], 6);
+    EXPECT_EQ((*sc.in_box_error)[1][8][2], 229.28438);
+    for (const auto& r : records)
+        if (r.problem_id == "cec2022:F9" && r.dim == 20 && r.run == 1) {
+            EXPECT_EQ((*sc.in_box_error)[1][8][1], r.error);
+        }
+    // Statistics of spec 1.8, from the run log's full-precision errors: F1 at
+    // D = 10 (task problem 0) hits in runs 1, 5, 9, ... (run index % 4 == 0).
+    std::vector<double> e1;
+    double fe_sum = 0;
+    int hits = 0;
+    for (const auto& r : records)
+        if (r.problem_id == "cec2022:F1" && r.dim == 10) {
+            e1.push_back(c::thresholded(r.error));
+            if (r.protocol->fe_term > 0) fe_sum += static_cast<double>(r.protocol->fe_term), ++hits;
+        }
+    ASSERT_EQ(e1.size(), 30u);
+    EXPECT_EQ(hits, 8);
+    std::ifstream csv(dir / "NL-SHADE-LBC-mhbench.statistics.csv");
+    std::string header, line1;
+    std::getline(csv, header);
+    std::getline(csv, line1);
+    EXPECT_EQ(header, "function,dim,best,worst,median,mean,sd_n_minus_1,successes,mean_feterm_successes,"
+                      "runs_best_outside_box,best_in_box_error");
+    // Worst: run 2 (the largest 1000 / 16.5 / (run + 1) of the misses).
+    EXPECT_EQ(line1, fmt::format("F1,10,0,{},{},{},{},8,{},0,0", 1000.0 / 16.5 / 2, mh::stats::median(e1),
+                                 mh::stats::mean(e1), mh::stats::sample_std(e1), fe_sum / 8));
+    std::ifstream md(dir / "NL-SHADE-LBC-mhbench.statistics.md");
+    std::stringstream mds;
+    mds << md.rdbuf();
+    EXPECT_NE(mds.str().find("| F9 | 20 |"), std::string::npos);
+    EXPECT_NE(mds.str().find("sd: sample standard deviation, divisor n - 1"), std::string::npos);
+    // F9: 6 runs outside; the best in-box error is a hit's (0).
+    const auto f9 = mds.str().find("| F9 | 20 |");
+    ASSERT_NE(f9, std::string::npos);
+    EXPECT_EQ(mds.str().substr(mds.str().find('\n', f9) - 20, 20), "| 6 | 0.000000e+00 |");
     const auto entries = c::load_new_entries(dir, {});
     ASSERT_EQ(entries.size(), 1u);
     EXPECT_EQ(entries[0].name, "NL-SHADE-LBC-mhbench");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +42,10 @@ std::vector<double> thirty(const json& j, const std::string& where) {
     }
     return v;
 }
+
+// The one data anomaly of spec 4.5.
+constexpr const char* kMtt = "MTT_SHADE";
+constexpr int kMttFunction = 7, kMttRun = 21;
 
 std::string cell_name(const std::string& entry, int f, int dim) { return fmt::format("entry '{}', F{}, D = {}", entry, f, dim); }
 
@@ -104,9 +109,13 @@ Entry load_one(const fs::path& dir, const std::string& name, const std::optional
         e.registry_name = sidecar->registry_name;
         e.maps_to = std::string(submitted_entry_of(sidecar->registry_name));
         e.protocol = sidecar->summary();
+        e.number_format = sidecar->number_format;
         if (sidecar->checkpoint_base == 10) e.flags.push_back("checkpoint_base 10 (rows 1-15 at base-10 points)");
         if (!sidecar->competition_seeds) e.flags.push_back("other seeds than the competition's (--allow-other-seeds)");
-        if (sidecar->best_outside_box) e.best_outside_box = sidecar->best_outside_box;
+        if (sidecar->best_outside_box && sidecar->in_box_error) {
+            e.best_outside_box = sidecar->best_outside_box;
+            e.in_box_error = sidecar->in_box_error;
+        }
     } else {
         e.protocol = "unverified protocol (no side-car)";
         e.flags.push_back("unverified protocol");
@@ -178,6 +187,69 @@ std::vector<Entry> load_new_entries(const fs::path& dir, const NewEntryOptions& 
     for (const auto& name : file_entries) out.push_back(load_one(dir, name, std::nullopt, options));
     return out;
 }
+
+int shortest_digits(double v) {
+    for (int p = 1; p < kLosslessDigits; ++p)
+        if (round_to_digits(v, p) == v) return p;
+    return kLosslessDigits;
+}
+
+namespace {
+
+// Leaderboard::out_of_box and ::below_in_box (issue 13, section 3), and a flag
+// per cell on the entries concerned.
+void find_out_of_box(Leaderboard& lb) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int dim : lb.dims) {
+        const auto d = static_cast<std::size_t>(dim_index(dim));
+        for (std::size_t f = 0; f < kFunctions; ++f) {
+            double known = nan;  // the best in-box error of any new entry here
+            std::string found_by;
+            for (auto& e : lb.entries) {
+                if (e.kind != EntryKind::added || !e.in_box_error) continue;
+                double best = nan;
+                for (double v : (*e.in_box_error)[d][f])
+                    if (std::isfinite(v) && (std::isnan(best) || thresholded(v) < best)) best = thresholded(v);
+                if (!std::isnan(best) && (std::isnan(known) || best < known)) {
+                    known = best;
+                    found_by = e.name;
+                }
+                const int outside = (*e.best_outside_box)[d][f];
+                if (outside == 0) continue;
+                const auto& err = e.cells[d][f].error;
+                const int digits = digits_of_format(e.number_format).value_or(kDefaultDigits);
+                int relying = 0;
+                for (std::size_t r = 0; r < err.size(); ++r) {
+                    const double ib = (*e.in_box_error)[d][f][r];
+                    relying += !(std::isfinite(ib) && thresholded(round_to_digits(ib, digits)) <= err[r]);
+                }
+                const double mean = std::accumulate(err.begin(), err.end(), 0.0) / static_cast<double>(err.size());
+                lb.out_of_box.push_back({e.name, static_cast<int>(f) + 1, dim, outside, relying, mean, best});
+                if (relying > 0)
+                    e.flags.push_back(fmt::format("F{} D={}: relies on points outside the box in {} of 30 runs (mean "
+                                                  "error {:.6g}; best in-box {:.6g})",
+                                                  f + 1, dim, relying, mean, best));
+            }
+            if (std::isnan(known)) continue;
+            for (auto& e : lb.entries) {
+                if (e.kind != EntryKind::submitted) continue;
+                int below = 0;
+                double best = std::numeric_limits<double>::infinity();
+                for (double v : e.cells[d][f].error) {
+                    best = std::min(best, v);
+                    below += v < round_to_digits(known, shortest_digits(v));
+                }
+                if (below == 0) continue;
+                lb.below_in_box.push_back({e.name, static_cast<int>(f) + 1, dim, below, known, found_by, best});
+                e.flags.push_back(fmt::format("F{} D={}: {} of 30 final errors below {:.8g}, the best in-box error we "
+                                              "know ({})",
+                                              f + 1, dim, below, known, found_by));
+            }
+        }
+    }
+}
+
+}  // namespace
 
 double function_points(const Leaderboard& lb, int d, std::size_t a, std::size_t b, int f) {
     return static_cast<double>(lb.scores[d].half[a][b][static_cast<std::size_t>(f)]) / 2.0;
@@ -277,11 +349,54 @@ Leaderboard build_leaderboard(std::vector<Entry> entries, ScoringMode mode, std:
             "Scoring correct: the pairwise rule of spec 3; the 6 cells of Co-PPSO's row that the organizers' script "
             "took from other pairs (spec 4.2) hold their correct values, so Co-PPSO's totals differ from the "
             "official ones (spec 4.3).");
-    if (submitted > 0)
-        lb.footnotes.push_back(
-            "MTT_SHADE, D = 10, F7, run 21 entered the organizers' data with 0 evaluations (their conversion clips a "
-            "count equal to maxFES to 0, spec 4.5); the data are used as scored.");
+    for (const auto& e : lb.entries) {
+        if (e.kind != EntryKind::submitted || e.name != kMtt || e.cells[0].size() != kFunctions) continue;
+        const double v = e.cells[0][kMttFunction - 1].fes[kMttRun - 1];
+        if (v == 0)
+            lb.footnotes.push_back(
+                "MTT_SHADE, D = 10, F7, run 21 entered the organizers' data with 0 evaluations (their conversion clips "
+                "a count equal to maxFES to 0, spec 4.5), so it wins every tie at final error 0; the data are used as "
+                "scored (--fix-mtt-fe gives it 200,000).");
+        else if (v == static_cast<double>(max_fes(10)))
+            lb.footnotes.push_back(
+                "--fix-mtt-fe: MTT_SHADE, D = 10, F7, run 21 is scored with 200,000 evaluations instead of the 0 of the "
+                "organizers' data (their conversion clipped a count equal to maxFES to 0, spec 4.5).");
+    }
+    find_out_of_box(lb);
     return lb;
+}
+
+void fix_mtt_fe(std::vector<Entry>& entries) {
+    for (auto& e : entries) {
+        if (e.kind != EntryKind::submitted || e.name != kMtt) continue;
+        if (e.cells.empty() || e.cells[0].size() != kFunctions)
+            throw std::runtime_error("--fix-mtt-fe: MTT_SHADE has no D = 10 data");
+        auto& v = e.cells[0][kMttFunction - 1].fes[kMttRun - 1];
+        if (v != 0 || e.cells[0][kMttFunction - 1].error[kMttRun - 1] != 0)
+            throw std::runtime_error(fmt::format("--fix-mtt-fe: MTT_SHADE, D = 10, F7, run 21 has error {} and {} "
+                                                 "evaluations, not the 0 evaluations of the organizers' data (spec 4.5)",
+                                                 e.cells[0][kMttFunction - 1].error[kMttRun - 1], v));
+        v = static_cast<double>(max_fes(10));
+        return;
+    }
+    throw std::runtime_error("--fix-mtt-fe: the submitted entry MTT_SHADE is not loaded");
+}
+
+std::vector<Entry> replace_entry(const std::vector<Entry>& entries, const std::string& ours, const std::string& theirs) {
+    const Entry* x = nullptr;
+    bool found_theirs = false;
+    for (const auto& e : entries) {
+        if (e.kind == EntryKind::added && e.name == ours) x = &e;
+        if (e.kind == EntryKind::submitted && e.name == theirs) found_theirs = true;
+    }
+    if (!x) throw std::invalid_argument(fmt::format("--replace {}={}: no new entry '{}' is loaded", ours, theirs, ours));
+    if (!found_theirs)
+        throw std::invalid_argument(
+            fmt::format("--replace {}={}: '{}' is not one of the 13 submitted entries", ours, theirs, theirs));
+    std::vector<Entry> out;
+    for (const auto& e : entries)
+        if (e.kind == EntryKind::submitted) out.push_back(e.name == theirs ? *x : e);
+    return out;
 }
 
 }  // namespace mh::competition

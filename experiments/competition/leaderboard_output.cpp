@@ -44,6 +44,15 @@ int successes(const std::vector<double>& v) {
 }
 std::string g(double v) { return fmt::format("{:.6g}", v); }
 
+// The new entries whose run logs recorded the in-box bests, and those that did not.
+std::string known_from(const Leaderboard& lb) {
+    std::vector<std::string> known, unknown;
+    for (const auto& e : lb.entries)
+        if (e.kind == EntryKind::added) (e.in_box_error ? known : unknown).push_back(e.name);
+    return fmt::format("{}{}", fmt::join(known, ", "),
+                       unknown.empty() ? "" : fmt::format(" (not recorded for {})", fmt::join(unknown, ", ")));
+}
+
 }  // namespace
 
 std::vector<std::size_t> table_order(const Leaderboard& lb) {
@@ -111,6 +120,18 @@ json leaderboard_json(const Leaderboard& lb) {
     }
     j["matrix"] = matrix;
     j["per_function"] = per_function;
+    json oob = json::array(), below = json::array();
+    const auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    for (const auto& c : lb.out_of_box)
+        oob.push_back({{"entry", c.entry}, {"function", c.function}, {"dim", c.dim}, {"runs_outside", c.runs_outside},
+                       {"runs_relying", c.runs_relying},
+                       {"mean_error", c.mean_error}, {"best_in_box_error", num(c.best_in_box_error)}});
+    for (const auto& c : lb.below_in_box)
+        below.push_back({{"entry", c.entry}, {"function", c.function}, {"dim", c.dim}, {"runs_below", c.runs_below},
+                         {"best_final_error", c.best_submitted}, {"best_in_box_error_known", c.best_in_box_error},
+                         {"found_by", c.found_by}});
+    j["out_of_box"] = oob;
+    j["below_in_box"] = below;
     return j;
 }
 
@@ -195,14 +216,35 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
             }
         }
         if (e.best_outside_box) {
-            int total = 0;
-            for (const auto& v : *e.best_outside_box)
-                for (int c : v) total += c;
-            fmt::format_to(out, "\nRuns whose best point lies outside [-100, 100]^D: {}{}.\n", total,
-                           total ? " (these cells rely on out-of-box points; the protocol evaluates inside the box)" : "");
+            std::string rows;
+            for (const auto& c : lb.out_of_box)
+                if (c.entry == e.name)
+                    rows += fmt::format("| F{} | {} | {} | {} | {} | {} |\n", c.function, c.dim, c.runs_outside,
+                                        c.runs_relying, g(c.mean_error), g(c.best_in_box_error));
+            if (rows.empty()) o += "\nEvery run's final best point lies inside [-100, 100]^D.\n";
+            else
+                o += "\nCells with final best points outside [-100, 100]^D (runs outside; of those, runs that rely on "
+                     "them: their best in-box point is worse than their final error, at the files' digits; flagged "
+                     "when any run relies). The scored mean error beside the best error of the in-box points over "
+                     "the 30 runs:\n\n"
+                     "| F | D | runs outside | runs relying | mean error (scored) | best in-box error |\n"
+                     "|---|---:|---:|---:|---:|---:|\n" +
+                     rows;
         } else {
             o += "\nWhether the best points lie inside the box: not recorded in this entry's run log.\n";
         }
+    }
+    if (!lb.below_in_box.empty()) {
+        o += "\n## Submitted cells below the best in-box error we know\n\n"
+             "Final errors of submitted entries below the best error any of our entries found among the evaluated "
+             "points inside [-100, 100]^D (compared at the submitted value's printed digits): such a value needs points "
+             "outside the box, or an in-box region none of our runs reached. In-box values known from: " +
+             known_from(lb) + ".\n\n"
+             "| entry | F | D | runs below | its best final error | best in-box error we know | found by |\n"
+             "|---|---|---:|---:|---:|---:|---|\n";
+        for (const auto& c : lb.below_in_box)
+            fmt::format_to(out, "| {} | F{} | {} | {} | {} | {:.8g} | {} |\n", c.entry, c.function, c.dim, c.runs_below,
+                           g(c.best_submitted), c.best_in_box_error, c.found_by);
     }
     o += "\nThe full score matrices (row beats column) are in";
     for (int dim : lb.dims) fmt::format_to(out, " `matrix_{}.csv`", dim);

@@ -92,9 +92,36 @@ ResultMatrix read_result_file(const std::filesystem::path& file) {
     return parse_result_file(ss.str(), file.string());
 }
 
-std::string format_result_file(const ResultMatrix& m, long long max_fes, const std::string& source, bool lossless) {
+std::string number_format_of(int digits) { return fmt::format("%{}.{}e", digits + 8, digits - 1); }
+
+std::optional<int> digits_of_format(std::string_view format) {
+    for (int d = 1; d <= kLosslessDigits; ++d)
+        if (format == number_format_of(d)) return d;
+    return std::nullopt;
+}
+
+std::optional<int> submitted_digits(std::string_view e) {
+    if (e == "NL-SHADE-LBC" || e == "NL-SHADE-RSP-MID") return 6;
+    if (e == "S_LSHADE_DP") return 7;
+    if (e == "Co-PPSO" || e == "EA4eigN100_10" || e == "IUMOEAII" || e == "jSObinexpEig" || e == "MTT_SHADE") return 8;
+    if (e == "NLSOMACLP" || e == "OMCSOMA") return 9;
+    return std::nullopt;
+}
+
+double round_to_digits(double v, int digits) {
+    if (!std::isfinite(v) || digits >= kLosslessDigits) return v;
+    const auto text = fmt::format("{:.{}e}", v, digits - 1);
+    return parse_number(text).value_or(v);
+}
+
+std::string format_result_file(const ResultMatrix& m, long long max_fes, const std::string& source, int digits) {
+    if (digits < kMinDigits || digits > kLosslessDigits)
+        throw std::invalid_argument(fmt::format("{}: {} significant digits; a result file prints {} to {} (fewer would "
+                                                "round the evaluation counts of row 17)",
+                                                source, digits, kMinDigits, kLosslessDigits));
+    const int width = digits + 8, precision = digits - 1;
     std::string out;
-    out.reserve(kRows * (kRuns * (lossless ? 25 : 16) + 1));
+    out.reserve(static_cast<std::size_t>(kRows * (kRuns * width + 1)));
     for (int row = 0; row < kRows; ++row) {
         for (int run = 0; run < kRuns; ++run) {
             const double v = m.at(row, run);
@@ -105,8 +132,7 @@ std::string format_result_file(const ResultMatrix& m, long long max_fes, const s
             if (row == kRows - 1 && (v != std::floor(v) || v < 1 || v > static_cast<double>(max_fes)))
                 throw std::invalid_argument(fmt::format(
                     "{}: row 17, run {}: {} is no evaluation count in [1, maxFES = {}]", source, run + 1, v, max_fes));
-            if (lossless) fmt::format_to(std::back_inserter(out), "{:25.16e}", v);
-            else fmt::format_to(std::back_inserter(out), "{:16.7e}", v);
+            fmt::format_to(std::back_inserter(out), "{:{}.{}e}", v, width, precision);
         }
         out.push_back('\n');
     }

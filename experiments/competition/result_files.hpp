@@ -39,12 +39,30 @@ std::string result_file_name(std::string_view entry, int function, int dim);  //
 ResultMatrix parse_result_file(std::string_view text, const std::string& source);
 ResultMatrix read_result_file(const std::filesystem::path& file);
 
-// The text of spec 2.4: 17 lines of 30 fields "%16.7e" (lossless: "%25.16e"),
+// Significant digits of the written numbers (spec 2.4): 8 is the default
+// "%16.7e", 17 the lossless "%25.16e"; in general "%{d+8}.{d-1}e", fields of
+// d + 8 characters (3 blanks before a positive value). kMinDigits keeps every
+// evaluation count up to 1,000,000 exact in row 17.
+inline constexpr int kDefaultDigits = 8, kLosslessDigits = 17, kMinDigits = 6;
+std::string number_format_of(int digits);  // "%16.7e" for 8
+// The digits of a side-car's number_format ("%16.7e" -> 8); nullopt if it is
+// no such format.
+std::optional<int> digits_of_format(std::string_view format);
+// The significant digits a submitted entry's files print (spec 2.2): 6
+// (NL-SHADE-LBC, NL-SHADE-RSP-MID), 7 (S_LSHADE_DP), 8 (Co-PPSO, EA4eig,
+// IUMOEAII, jSObinexpEig, MTT_SHADE), 9 (NLSOMACLP, OMCSOMA); nullopt for the
+// mixed styles (IMPML-SHADE, SPHH_Ensemble, ZOCMAES's %f).
+std::optional<int> submitted_digits(std::string_view entry);
+// v as printed with `digits` significant digits and read back (what a file
+// written at that precision holds).
+double round_to_digits(double v, int digits);
+
+// The text of spec 2.4: 17 lines of 30 fields of number_format_of(digits),
 // no other separator, each line ending in '\n'. Refuses (std::invalid_argument
 // naming `source`, row and run) a non-finite value, a count in row 17 that is
-// not an integer in [1, max_fes].
+// not an integer in [1, max_fes], digits outside [kMinDigits, kLosslessDigits].
 std::string format_result_file(const ResultMatrix& m, long long max_fes, const std::string& source,
-                               bool lossless = false);
+                               int digits = kDefaultDigits);
 
 // The 17 rows of one run (spec 1.6): `trace` the best-so-far error at the 16
 // recording points (full precision), `fe_term` the evaluation that first

@@ -1,6 +1,8 @@
 #include "experiments/competition/sidecar.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,6 +58,20 @@ json sidecar_to_json(const Sidecar& s) {
         for (int d = 0; d < 2; ++d) b[std::to_string(kDims[static_cast<std::size_t>(d)])] = (*s.best_outside_box)[static_cast<std::size_t>(d)];
         j["best_outside_box"] = b;
     }
+    if (s.in_box_error) {
+        json b = json::object();
+        for (std::size_t d = 0; d < s.in_box_error->size(); ++d) {
+            json per_f = json::object();
+            const auto& cells = (*s.in_box_error)[d];
+            for (std::size_t f = 0; f < cells.size(); ++f) {
+                json runs = json::array();
+                for (double v : cells[f]) runs.push_back(std::isfinite(v) ? json(v) : json(nullptr));
+                per_f[fmt::format("F{}", f + 1)] = runs;
+            }
+            b[std::to_string(kDims[d])] = per_f;
+        }
+        j["in_box_error"] = b;
+    }
     return j;
 }
 
@@ -95,6 +111,24 @@ Sidecar sidecar_from_json(const json& j, const std::string& source) {
                 if (j["best_outside_box"].contains(key)) b[static_cast<std::size_t>(d)] = j["best_outside_box"][key].get<std::vector<int>>();
             }
             s.best_outside_box = b;
+        }
+        if (j.contains("in_box_error")) {
+            std::vector<std::vector<std::vector<double>>> b(2);
+            for (int d = 0; d < 2; ++d) {
+                const auto key = std::to_string(kDims[static_cast<std::size_t>(d)]);
+                if (!j["in_box_error"].contains(key)) continue;
+                for (int f = 1; f <= kFunctions; ++f) {
+                    const auto fk = fmt::format("F{}", f);
+                    const auto& runs = j["in_box_error"][key].at(fk);
+                    if (!runs.is_array() || runs.size() != static_cast<std::size_t>(kRuns))
+                        throw std::runtime_error(fmt::format("{}: field 'in_box_error.{}.{}': expected {} values", source,
+                                                             key, fk, kRuns));
+                    std::vector<double> v;
+                    for (const auto& x : runs) v.push_back(x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>());
+                    b[static_cast<std::size_t>(d)].push_back(std::move(v));
+                }
+            }
+            s.in_box_error = b;
         }
         return s;
     } catch (const json::exception& e) {

@@ -38,6 +38,10 @@ struct Sidecar {
     // Per dimension index and function: runs whose best point lies outside the
     // box (absent when the run log does not say).
     std::optional<std::vector<std::vector<int>>> best_outside_box;
+    // Per dimension index, function and run: the best error among the run's
+    // evaluated points inside the box (NaN: none was; field "in_box_error",
+    // null). Present exactly when best_outside_box is.
+    std::optional<std::vector<std::vector<std::vector<double>>>> in_box_error;
 
     std::string summary() const;  // one line for the leaderboard's header
 };

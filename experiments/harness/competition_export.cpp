@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "experiments/io/build_info.hpp"
 #include "experiments/study/competition_protocol.hpp"
+#include "experiments/competition/entry_statistics.hpp"
 #include "experiments/competition/result_files.hpp"
 #include "experiments/competition/sidecar.hpp"
 #include "experiments/io/output_files.hpp"
@@ -67,14 +69,43 @@ int function_of(const RunRecord& r) {
 
 }  // namespace
 
+bool complete_in(const std::vector<RunRecord>& records, const ExportSetting& setting, const std::string& label) {
+    std::set<std::string> keys;
+    for (const auto& r : records)
+        if (r.algorithm == label && std::find(setting.dims.begin(), setting.dims.end(), r.dim) != setting.dims.end())
+            keys.insert(r.key());
+    return keys.size() == static_cast<std::size_t>(kFunctions * kRuns) * setting.dims.size();
+}
+
 std::vector<fs::path> export_competition(const std::vector<RunRecord>& records, const ExportSetting& setting,
                                          const fs::path& out) {
+    std::vector<fs::path> written;
+    for (const auto& [path, text] : competition_files(records, setting, out)) {
+        analysis::write_file_atomic(path, text);
+        written.push_back(path);
+    }
+    return written;
+}
+
+std::vector<std::pair<fs::path, std::string>> competition_files(const std::vector<RunRecord>& records,
+                                                                const ExportSetting& setting, const fs::path& out) {
     // cells[label][d][f][run] -> the run's 17 values.
     std::map<std::string, std::vector<std::vector<std::vector<std::optional<std::array<double, 17>>>>>> cells;
     std::map<std::string, const RunRecord*> first;
-    for (const auto& label : setting.labels)
+    // Out-of-box facts per label: [d][f][run] whether the best lies outside, the in-box error.
+    struct InBox {
+        bool complete = true;
+        std::vector<std::vector<std::vector<int>>> outside;
+        std::vector<std::vector<std::vector<double>>> error;
+    };
+    std::map<std::string, InBox> in_box;
+    for (const auto& label : setting.labels) {
         cells[label].assign(2, std::vector<std::vector<std::optional<std::array<double, 17>>>>(
                                    kFunctions, std::vector<std::optional<std::array<double, 17>>>(kRuns)));
+        auto& ib = in_box[label];
+        ib.outside.assign(2, std::vector<std::vector<int>>(kFunctions, std::vector<int>(kRuns, 0)));
+        ib.error.assign(2, std::vector<std::vector<double>>(kFunctions, std::vector<double>(kRuns, 0.0)));
+    }
     for (const auto& r : records) {
         auto it = cells.find(r.algorithm);
         if (it == cells.end()) continue;
@@ -101,11 +132,21 @@ std::vector<fs::path> export_competition(const std::vector<RunRecord>& records, 
         it->second[static_cast<std::size_t>(d)][static_cast<std::size_t>(f - 1)][static_cast<std::size_t>(r.run)] =
             run_column(trace, points, ft, mf);
         first.emplace(r.algorithm, &r);
+        auto& ib = in_box[r.algorithm];
+        if (!r.best_in_box) ib.complete = false;
+        else {
+            const auto du = static_cast<std::size_t>(d), fu = static_cast<std::size_t>(f - 1), ru = static_cast<std::size_t>(r.run);
+            ib.outside[du][fu][ru] = *r.best_in_box ? 0 : 1;
+            ib.error[du][fu][ru] = r.in_box_error;
+        }
     }
     // Format everything first: nothing is written unless every cell is complete.
     std::vector<std::pair<fs::path, std::string>> files;
     for (const auto& label : setting.labels) {
         const auto entry = entry_name_of(label);
+        const auto& ib = in_box.at(label);
+        std::vector<CellStatistics> statistics;
+        std::vector<std::vector<int>> outside_count(2, std::vector<int>(kFunctions, 0));
         for (int dim : setting.dims) {
             const int d = dim_index(dim);
             for (int f = 1; f <= kFunctions; ++f) {
@@ -126,7 +167,16 @@ std::vector<fs::path> export_competition(const std::vector<RunRecord>& records, 
                         label, f, dim, kRuns - static_cast<int>(missing.size()), missing.front(),
                         missing.size() > 1 ? fmt::format(" and {} more", missing.size() - 1) : ""));
                 const auto name = result_file_name(entry, f, dim);
-                files.emplace_back(out / name, format_result_file(m, max_fes(dim), name, setting.lossless));
+                files.emplace_back(out / name, format_result_file(m, max_fes(dim), name, setting.digits));
+                const auto du = static_cast<std::size_t>(d), fu = static_cast<std::size_t>(f - 1);
+                std::optional<int> outside;
+                if (ib.complete) {
+                    for (int v : ib.outside[du][fu]) outside_count[du][fu] += v;
+                    outside = outside_count[du][fu];
+                }
+                // Statistics from the full-precision values (before printing).
+                statistics.push_back(cell_statistics(f, dim, convert(m, Conversion::standard, max_fes(dim)), outside,
+                                                     ib.complete ? ib.error[du][fu] : std::vector<double>{}));
             }
         }
         const RunRecord* r = first.at(label);
@@ -144,20 +194,20 @@ std::vector<fs::path> export_competition(const std::vector<RunRecord>& records, 
         s.checkpoint_base = setting.checkpoint_base;
         s.competition_seeds = setting.competition_seeds;
         s.runs_per_cell = kRuns;
-        s.number_format = setting.lossless ? "%25.16e" : "%16.7e";
+        s.number_format = number_format_of(setting.digits);
         s.study = setting.study;
         s.mhbench_version = build_info().version;
         s.git_commit = build_info().git_commit;
-        // Hook: once run records say whether the best point lies in the box,
-        // count the runs per cell here (Sidecar::best_outside_box).
+        if (ib.complete) {
+            s.best_outside_box = outside_count;
+            s.in_box_error = ib.error;
+        }
         files.emplace_back(out / (entry + std::string(kSidecarSuffix)), sidecar_to_json(s).dump(1) + "\n");
+        const auto source = fmt::format("study {}, algorithm {} ({})", setting.study, label, r->optimizer);
+        files.emplace_back(out / (entry + ".statistics.md"), statistics_markdown(entry, source, statistics));
+        files.emplace_back(out / (entry + ".statistics.csv"), statistics_csv(statistics));
     }
-    std::vector<fs::path> written;
-    for (const auto& [path, text] : files) {
-        analysis::write_file_atomic(path, text);
-        written.push_back(path);
-    }
-    return written;
+    return files;
 }
 
 }  // namespace mh::competition

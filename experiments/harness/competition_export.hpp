@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/harness/runlog.hpp"
@@ -23,7 +24,7 @@ struct ExportSetting {
     std::map<std::string, int> population;  // per algorithm label
     std::vector<std::string> labels;        // the algorithms, in study order
     std::vector<int> dims{10, 20};
-    bool lossless = false;                  // %25.16e instead of %16.7e
+    int digits = 8;                          // significant digits printed (8: %16.7e; 17: %25.16e)
 };
 
 // The setting of a competition study (throws std::invalid_argument for
@@ -41,12 +42,23 @@ std::string entry_name_of(const std::string& label);
 long long fe_term_of(const RunRecord& r);
 
 // Writes, for every label, the 24 files `<entry>_<F>_<D>.txt` (F1-F12 at each
-// D of the setting) and `<entry>.cec2022.json` into `out` (each atomically).
+// D of the setting), `<entry>.cec2022.json` (with the out-of-box facts per
+// cell when every run record has them) and the statistics of spec 1.8,
+// `<entry>.statistics.md` / `.csv`, into `out` (each atomically).
 // Refuses (std::runtime_error naming the algorithm, function, dimension and
 // run) a cell without exactly its 30 runs, a trace not at the 16 recording
 // points, a record whose budget or FEterm contradicts the protocol. Nothing
 // is written unless every cell passes.
 std::vector<std::filesystem::path> export_competition(const std::vector<RunRecord>& records,
                                                       const ExportSetting& setting, const std::filesystem::path& out);
+// The same files and texts without writing them (so that several studies can
+// be checked before anything is written).
+std::vector<std::pair<std::filesystem::path, std::string>> competition_files(const std::vector<RunRecord>& records,
+                                                                             const ExportSetting& setting,
+                                                                             const std::filesystem::path& out);
+
+// Whether the run log holds every run of `label` under the setting (30 runs of
+// F1-F12 at each of its dims).
+bool complete_in(const std::vector<RunRecord>& records, const ExportSetting& setting, const std::string& label);
 
 }  // namespace mh::competition
