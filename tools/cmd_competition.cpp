@@ -114,7 +114,9 @@ void run_leaderboard(const LeaderboardArgs& a) {
         if (e.kind == c::EntryKind::added)
             fmt::print("{}: rank {} of {} (final {:.1f}){}\n", e.name, board.rank[i], board.entries.size(),
                        board.total[i],
-                       board.dims.size() == 2 ? fmt::format("; solo placement {} of 14", board.solo_rank[i]) : "");
+                       board.dims.size() == 2
+                           ? fmt::format("; solo placement {} of {}", board.solo_rank[i], board.submitted_count() + 1)
+                           : "");
     }
     fmt::print(stderr, "mhbench: wrote {} files under {}\n", files.size(), out.string());
 }

@@ -170,11 +170,12 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
         if (e.kind != EntryKind::added) continue;
         fmt::format_to(out, "\n## {}\n\n", e.name);
         for (int dim : lb.dims)
-            fmt::format_to(out, "V_{} (against the 13 submitted entries, max 140,400) = {}. ", dim,
-                           pts(lb.vs_submitted[dim_index(dim)][x]));
+            fmt::format_to(out, "V_{} (against the {} submitted entries, max {}) = {}. ", dim, lb.submitted_count(),
+                           lb.submitted_count() * 10800, pts(lb.vs_submitted[dim_index(dim)][x]));
         if (both(lb))
-            fmt::format_to(out, "V_10 + V_20 = {}. Solo placement (the 13 submitted entries and {} alone): **{}**.",
-                           pts(lb.vs_submitted[0][x] + lb.vs_submitted[1][x]), e.name, lb.solo_rank[x]);
+            fmt::format_to(out, "V_10 + V_20 = {}. Solo placement (the {} submitted entries and {} alone): **{}**.",
+                           pts(lb.vs_submitted[0][x] + lb.vs_submitted[1][x]), lb.submitted_count(), e.name,
+                           lb.solo_rank[x]);
         o += "\n\n| submitted entry |";
         for (int dim : lb.dims) fmt::format_to(out, " S_{}(X, B) | S_{}(B, X) |", dim, dim);
         o += " W/T/L (cells) |\n|---|";
