@@ -375,6 +375,29 @@ TEST(CompetitionLeaderboard, Refusals) {
         o.allow_other_seeds = true;
         EXPECT_EQ(load_error(f.dir, o), "no error");
     }
+    {
+        Folder f;  // out-of-box facts: both fields or neither, every function, counts in [0, 30]
+        auto s = sidecar("Mine");
+        s.best_outside_box = std::vector<std::vector<int>>(2, std::vector<int>(12, 0));
+        write_entry(f.dir, s, submitted()[6]);
+        const auto file = (f.dir / "Mine.cec2022.json").string();
+        EXPECT_EQ(load_error(f.dir), fmt::format("entry 'Mine' ({}): the side-car has 'best_outside_box' without "
+                                                 "'in_box_error' (both or neither)",
+                                                 file));
+        s.in_box_error = std::vector<std::vector<std::vector<double>>>(
+            2, std::vector<std::vector<double>>(12, std::vector<double>(30, 1.0)));
+        (*s.best_outside_box)[1][4] = 31;
+        write_entry(f.dir, s, submitted()[6]);
+        EXPECT_EQ(load_error(f.dir), fmt::format("entry 'Mine' ({}): side-car field 'best_outside_box', F5, D = 20: 31 "
+                                                 "runs (0 to 30)",
+                                                 file));
+        (*s.best_outside_box)[1][4] = 30;
+        write_entry(f.dir, s, submitted()[6]);
+        const auto e = c::load_new_entries(f.dir, {});
+        ASSERT_EQ(e.size(), 1u);
+        ASSERT_TRUE(e[0].in_box_error.has_value());
+        EXPECT_EQ((*e[0].best_outside_box)[1][4], 30);
+    }
     // organizers2022 with a new entry; a name twice.
     auto entries = submitted();
     entries.push_back(lbc_copy());

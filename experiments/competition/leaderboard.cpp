@@ -112,9 +112,29 @@ Entry load_one(const fs::path& dir, const std::string& name, const std::optional
         e.number_format = sidecar->number_format;
         if (sidecar->checkpoint_base == 10) e.flags.push_back("checkpoint_base 10 (rows 1-15 at base-10 points)");
         if (!sidecar->competition_seeds) e.flags.push_back("other seeds than the competition's (--allow-other-seeds)");
+        const auto sc_file = (dir / (name + std::string(kSidecarSuffix))).string();
         if (sidecar->best_outside_box && sidecar->in_box_error) {
+            for (int dim : options.dims) {
+                const auto d = static_cast<std::size_t>(dim_index(dim));
+                const auto& out = (*sidecar->best_outside_box)[d];
+                const auto& ib = (*sidecar->in_box_error)[d];
+                if (out.size() != kFunctions || ib.size() != kFunctions)
+                    throw std::runtime_error(fmt::format("entry '{}' ({}): side-car fields 'best_outside_box' and "
+                                                         "'in_box_error' need the 12 functions at D = {}",
+                                                         name, sc_file, dim));
+                for (std::size_t f = 0; f < kFunctions; ++f)
+                    if (out[f] < 0 || out[f] > kRuns)
+                        throw std::runtime_error(fmt::format("entry '{}' ({}): side-car field 'best_outside_box', F{}, "
+                                                             "D = {}: {} runs (0 to 30)",
+                                                             name, sc_file, f + 1, dim, out[f]));
+            }
             e.best_outside_box = sidecar->best_outside_box;
             e.in_box_error = sidecar->in_box_error;
+        } else if (sidecar->best_outside_box || sidecar->in_box_error) {
+            throw std::runtime_error(fmt::format(
+                "entry '{}' ({}): the side-car has '{}' without '{}' (both or neither)", name, sc_file,
+                sidecar->best_outside_box ? "best_outside_box" : "in_box_error",
+                sidecar->best_outside_box ? "in_box_error" : "best_outside_box"));
         }
     } else {
         e.protocol = "unverified protocol (no side-car)";
