@@ -163,6 +163,11 @@ TEST(CompetitionBoardOptions, OutOfBoxCellsAreFlaggedAndSubmittedCellsBelowTheIn
     EXPECT_NE(md.find("## Submitted cells below the best in-box error we know"), std::string::npos);
     EXPECT_NE(md.find("In-box values known from: Out (not recorded for NoInBox)."), std::string::npos);
     EXPECT_NE(md.find("| F9 | 10 | 30 | 30 | 185.502 | 229.284 |"), std::string::npos);
+    EXPECT_NE(md.find("| relies on points outside the box: F9/10 (see its section) |"), std::string::npos);
+    const auto row = md.substr(md.find("| EA4eigN100_10 | submitted |"));
+    const auto ea_row = row.substr(0, row.find('\n'));
+    EXPECT_NE(ea_row.find("below our best in-box error: "), std::string::npos) << ea_row;
+    EXPECT_NE(ea_row.find("F9/10"), std::string::npos) << ea_row;
     // The side-car keeps the in-box errors (NaN as null) through JSON.
     c::Sidecar s;
     s.entry = "Out";

@@ -44,6 +44,24 @@ int successes(const std::vector<double>& v) {
 }
 std::string g(double v) { return fmt::format("{:.6g}", v); }
 
+// The main table's flags: the entry's protocol flags in full, its per-cell
+// out-of-box flags and notes as the cells (F/D) with a pointer to their
+// sections (leaderboard.json keeps every flag in full).
+std::string flag_summary(const Leaderboard& lb, const Entry& e) {
+    std::vector<std::string> parts, relying, below;
+    for (const auto& f : e.flags)
+        if (!f.starts_with("F")) parts.push_back(f);
+    for (const auto& c : lb.out_of_box)
+        if (c.entry == e.name && c.runs_relying > 0) relying.push_back(fmt::format("F{}/{}", c.function, c.dim));
+    for (const auto& c : lb.below_in_box)
+        if (c.entry == e.name) below.push_back(fmt::format("F{}/{}", c.function, c.dim));
+    if (!relying.empty())
+        parts.push_back(fmt::format("relies on points outside the box: {} (see its section)", fmt::join(relying, ", ")));
+    if (!below.empty())
+        parts.push_back(fmt::format("below our best in-box error: {} (see the section)", fmt::join(below, ", ")));
+    return fmt::format("{}", fmt::join(parts, "; "));
+}
+
 // The new entries whose run logs recorded the in-box bests, and those that did not.
 std::string known_from(const Leaderboard& lb) {
     std::vector<std::string> known, unknown;
@@ -161,8 +179,7 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
         for (int dim : lb.dims) fmt::format_to(out, " {} |", pts(lb.total_d[dim_index(dim)][i]));
         if (both(lb)) fmt::format_to(out, " {} |", pts(lb.total[i]));
         for (int dim : lb.dims) fmt::format_to(out, " {} |", lb.rank_d[dim_index(dim)][i]);
-        fmt::format_to(out, " {} | {} |\n", e.official_rank ? std::to_string(*e.official_rank) : "",
-                       fmt::join(e.flags, "; "));
+        fmt::format_to(out, " {} | {} |\n", e.official_rank ? std::to_string(*e.official_rank) : "", flag_summary(lb, e));
     }
     // Per new entry.
     for (std::size_t x = 0; x < lb.entries.size(); ++x) {
