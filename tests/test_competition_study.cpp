@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -143,8 +144,9 @@ TEST(CompetitionStudy, RunsStopAtFETermAndRecordTheProtocol) {
 }
 
 // Synthetic records of a whole study: exported, read back by the leaderboard.
-TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
-    const auto s = mh::parse_study(R"({"protocol": "cec2022_competition", "algorithms": [{"name": "RandomSearch", "label": "NL-SHADE-LBC"}], "population": 100})", "t.json");
+// A complete protocol run log of one label: runs hit 1e-8 when (run + problem) % 4 == 0; the best
+// lies outside the box in runs 3, 8, 13, ... of F9 (their best in-box error 229.28438).
+std::vector<mh::RunRecord> protocol_records(const mh::Study& s) {
     std::vector<mh::RunRecord> records;
     for (const auto& t : mh::expand_tasks(s)) {
         mh::RunRecord r;
@@ -163,12 +165,16 @@ TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
         r.fes = hit ? fe_term : c::max_fes(t.dim);
         r.error = r.trace.back().best_error;
         r.protocol = mh::RunProtocol{"cec2022_competition", c::max_fes(t.dim), 1e-8, 0, fe_term};
-        // Where the best lies: outside the box in runs 3, 8, 13, ... of F9
-        // (their best in-box error 229.28438), inside everywhere else.
         r.best_in_box = !(t.problem == 8 && t.run % 5 == 2);
         r.in_box_error = *r.best_in_box ? r.error : 229.28438;
         records.push_back(r);
     }
+    return records;
+}
+
+TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
+    const auto s = mh::parse_study(R"({"protocol": "cec2022_competition", "algorithms": [{"name": "RandomSearch", "label": "NL-SHADE-LBC"}], "population": 100})", "t.json");
+    const auto records = protocol_records(s);
     const auto dir = fs::temp_directory_path() / fmt::format("mh_competition_export_{}", ::getpid());
     fs::remove_all(dir);
     auto missing = records;
@@ -239,6 +245,33 @@ TEST(CompetitionStudy, ExportedFilesReadBackAsWritten) {
         }
         EXPECT_EQ(m.at(16, r.run), static_cast<double>(r.protocol->fe_term > 0 ? r.protocol->fe_term : c::max_fes(r.dim)));
     }
+    fs::remove_all(dir);
+}
+
+TEST(CompetitionStudy, RunLogsOlderThanTheInBoxTrackingAreReadFromTheBestPoint) {
+    const auto s = mh::parse_study(R"({"protocol": "cec2022_competition", "algorithms": [{"name": "RandomSearch", "label": "NL-SHADE-LBC"}], "population": 100})", "t.json");
+    auto records = protocol_records(s);
+    for (auto& r : records) {  // as written before the in-box fields existed
+        r.best_in_box.reset();
+        r.in_box_error = std::numeric_limits<double>::quiet_NaN();
+        r.best_point.assign(static_cast<std::size_t>(r.dim), r.run == 4 ? 100.0 : -37.5);  // on the bound is inside
+    }
+    const auto dir = fs::temp_directory_path() / fmt::format("mh_competition_oldlog_{}", ::getpid());
+    fs::remove_all(dir);
+    c::export_competition(records, c::setting_of(s), dir);
+    const auto sc = c::read_sidecar(dir / "NL-SHADE-LBC-mhbench.cec2022.json");
+    ASSERT_TRUE(sc.best_outside_box && sc.in_box_error);
+    EXPECT_EQ((*sc.best_outside_box)[1], std::vector<int>(12, 0));
+    for (const auto& r : records)
+        if (r.problem_id == "cec2022:F9" && r.dim == 20 && r.run == 2) {
+            EXPECT_EQ((*sc.in_box_error)[1][8][2], r.error);  // the best value is the best in-box value
+        }
+    // One best point just outside: that label's in-box facts are unknown, so none are written.
+    fs::remove_all(dir);
+    records[5].best_point[0] = std::nextafter(100.0, 200.0);
+    c::export_competition(records, c::setting_of(s), dir);
+    const auto sc2 = c::read_sidecar(dir / "NL-SHADE-LBC-mhbench.cec2022.json");
+    EXPECT_FALSE(sc2.best_outside_box || sc2.in_box_error);
     fs::remove_all(dir);
 }
 

@@ -67,6 +67,14 @@ int function_of(const RunRecord& r) {
     return f;
 }
 
+// The protocol's box is the official [-100, 100]^D (spec 1.1); inside as EvalContext::in_box has it.
+bool best_point_in_protocol_box(const std::vector<double>& x) {
+    if (x.empty()) return false;
+    for (double v : x)
+        if (!(v >= -100.0 && v <= 100.0)) return false;
+    return true;
+}
+
 }  // namespace
 
 bool complete_in(const std::vector<RunRecord>& records, const ExportSetting& setting, const std::string& label) {
@@ -133,11 +141,16 @@ std::vector<std::pair<fs::path, std::string>> competition_files(const std::vecto
             run_column(trace, points, ft, mf);
         first.emplace(r.algorithm, &r);
         auto& ib = in_box[r.algorithm];
-        if (!r.best_in_box) ib.complete = false;
-        else {
-            const auto du = static_cast<std::size_t>(d), fu = static_cast<std::size_t>(f - 1), ru = static_cast<std::size_t>(r.run);
+        const auto du = static_cast<std::size_t>(d), fu = static_cast<std::size_t>(f - 1), ru = static_cast<std::size_t>(r.run);
+        if (r.best_in_box) {
             ib.outside[du][fu][ru] = *r.best_in_box ? 0 : 1;
             ib.error[du][fu][ru] = r.in_box_error;
+        } else if (best_point_in_protocol_box(r.best_point)) {
+            // A run log older than the in-box tracking: its best point (written with all its
+            // digits) lies in the box, so the best in-box value is the best value.
+            ib.error[du][fu][ru] = r.error;
+        } else {
+            ib.complete = false;  // outside (or not recorded): the best in-box value is unknown
         }
     }
     // Format everything first: nothing is written unless every cell is complete.
