@@ -95,7 +95,12 @@ void AROA::minimise(EvalContext& ctx) {
     std::vector<double> X(N * D), F(N), Xmem(N * D), Fmem(N), Dist(N * N), Xpre(N * D), mask(N * D);
     std::vector<double> nvec(D), range(D), x_best(D);
     std::vector<std::size_t> nb(N), nb_scratch(N);
-    std::vector<double> scratch(N);
+    std::vector<double> scratch(2 * N);  // attraction_repulsion's
+    // The population of the last distance matrix and that matrix: each
+    // iteration recomputes only the rows that changed since (bit for bit the
+    // full matrix, see update_squared_distance_matrix).
+    std::vector<double> Xdist(N * D), Dist_prev(N * N);
+    std::vector<unsigned char> same_rows(N);
     std::vector<int> pi1(N), pi2(N);
     for (std::size_t d = 0; d < D; ++d) range[d] = ub[d] - lb[d];
     double f_best = std::numeric_limits<double>::infinity();
@@ -139,7 +144,13 @@ void AROA::minimise(EvalContext& ctx) {
         const long long tc = std::min(t, t_max);  // t never exceeds t_max under the budget; a guard
         const double progress = static_cast<double>(tc) / static_cast<double>(t_max);
         // Step 1: squared distances on X (== X_mem), m(t), k(t).
-        squared_distance_matrix(Xmem, N, D, Dist);
+        if (t == 1) {
+            squared_distance_matrix(Xmem, N, D, Dist);
+        } else {
+            Dist.swap(Dist_prev);
+            update_squared_distance_matrix(Xmem, Xdist, Dist_prev, {}, N, D, Dist, same_rows);
+        }
+        Xdist = Xmem;
         const double m = aroa::attraction_weight(tc, t_max);
         const auto k = static_cast<std::size_t>(aroa::neighbour_count(tc, t_max, n));
 

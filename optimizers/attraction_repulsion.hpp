@@ -26,9 +26,22 @@ namespace mh {
 // computed from coordinate differences (exact zero diagonal, no cancellation).
 void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S);
 
+// The same matrix for X, reusing an earlier one: prev_S is the matrix of
+// prev_X, and row r of X was row map[r] of prev_X (map empty: the identity).
+// Entries between two rows bitwise equal to their earlier rows are copied,
+// the others computed as squared_distance_matrix does, so S is bit for bit
+// what squared_distance_matrix(X) gives, at the cost of the changed rows only.
+// S must not alias prev_S. `same` is scratch (resized to n on demand).
+// Returns the number of rows recomputed.
+std::size_t update_squared_distance_matrix(std::span<const double> X, std::span<const double> prev_X,
+                                           std::span<const double> prev_S, std::span<const std::size_t> map,
+                                           std::size_t n, std::size_t d, std::span<double> S,
+                                           std::vector<unsigned char>& same);
+
 // Writes out (size d) = n_i as defined above. P row-major (n rows), F size n,
-// dist_row size n, 1 <= k <= n. `scratch` is resized to n on demand (no
-// allocation once it has that size).
+// dist_row size n, 1 <= k <= n. `scratch` is resized to 2n on demand (no
+// allocation once it has that size). Only the k neighbours are summed: the
+// others add exactly +-0 when the row is finite (see the .cpp).
 void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
                           std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
                           std::vector<double>& scratch);

@@ -40,6 +40,9 @@ public:
     double beta() const noexcept { return beta_; }
     double sigma() const noexcept { return sigma_; }
 
+    // The values of Rng::next() one step consumes (two normals of two each).
+    static constexpr std::uint64_t kDrawsPerStep = 4;
+
     // u / |v|^(1/beta), u ~ N(0, sigma²) drawn first, v ~ N(0, 1) second.
     double step(Rng& rng) const noexcept {
         const double u = sigma_ * rng.normal();

@@ -66,7 +66,7 @@ Search::Search(const Settings& s, std::span<const double> lb, std::span<const do
       x_(static_cast<std::size_t>(n) * lb.size()), fit_(static_cast<std::size_t>(n), kInf),
       best_(lb.size(), 0.0),  // the reference's Best_P = zeros(1, dim)
       best_f_(kInf), archive_(s.archive_capacity, static_cast<int>(lb.size())), levy_(s.beta),
-      rl_(x_.size()), ua_(lb.size()), ub2_(lb.size()), mask_(lb.size()) {
+      rl_(x_.size()), rl_ready_(static_cast<std::size_t>(n), 0), ua_(lb.size()), ub2_(lb.size()), mask_(lb.size()) {
     if (n < 4) throw std::invalid_argument(fmt::format("MSA: population must be at least 4 (got {}); "
                                                        "four pairwise distinct indices are drawn", n));
 }
@@ -87,8 +87,30 @@ void Search::set_initial_values(std::span<const double> f, Rng& rng) {
 }
 
 void Search::begin_generation(Rng& rng) {
-    for (double& r : rl_) r = s_.levy_scale * levy_.step(rng);  // RL = 0.05 levy(N, dim, 1.5)
-    a2_ = -1.0 - t_ / T_;                                         // from -1 to -2
+    // RL = 0.05 levy(N, dim, 1.5): the draws are skipped here, each row is
+    // computed from its own position in the stream on first use (levy_row).
+    rl_state_ = rng.state();
+    rng.discard(LevyStep::kDrawsPerStep * static_cast<std::uint64_t>(rl_.size()));
+    std::fill(rl_ready_.begin(), rl_ready_.end(), 0);
+    a2_ = -1.0 - t_ / T_;  // from -1 to -2
+}
+
+const double* Search::levy_row(int i) {
+    const auto D = static_cast<std::size_t>(d_);
+    const auto r = static_cast<std::size_t>(i);
+    double* row = rl_.data() + r * D;
+    if (!rl_ready_[r]) {
+        Rng at(rl_state_);  // the generator as begin_generation found it, moved to row i
+        at.discard(LevyStep::kDrawsPerStep * r * D);
+        for (std::size_t j = 0; j < D; ++j) row[j] = s_.levy_scale * levy_.step(at);
+        rl_ready_[r] = 1;
+    }
+    return row;
+}
+
+std::span<const double> Search::levy_matrix() {
+    for (int i = 0; i < n_; ++i) levy_row(i);
+    return rl_;
 }
 
 void Search::draw_binary_mask(Rng& rng) {
@@ -127,10 +149,10 @@ MoveInfo Search::main_candidate(int i, Rng& rng, std::span<double> cand) {
         // B.3 exploration.
         const double F = switching_factor(t_, T_, s_.cycles);  // Eq. 10
         draw_binary_mask(rng);                                 // Eq. 4
-        const double* rl = rl_.data() + static_cast<std::size_t>(i) * D;
         if (r1 < F) {  // pursuers
             if (r2 < r3) {
                 info.move = Move::LevyPursuit;  // Eq. 3a
+                const double* rl = levy_row(i);
                 for (std::size_t j = 0; j < D; ++j)
                     cand[j] += (cand[j] - X(a1, j)) * rl[j] + std::abs(t2) * mask_[j] * (X(a1, j) - X(b, j));
             } else {

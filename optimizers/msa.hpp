@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -124,7 +125,8 @@ public:
     double best_value() const noexcept { return best_f_; }
     const Archive& archive() const noexcept { return archive_; }
     double a2() const noexcept { return a2_; }
-    std::span<const double> levy_matrix() const noexcept { return rl_; }
+    // The whole Lévy matrix of this generation (every row computed now if not yet).
+    std::span<const double> levy_matrix();
 
     // §4.1: x_ij = lb_j + U (ub_j - lb_j), row by row.
     void initialise_positions(Rng& rng);
@@ -133,7 +135,10 @@ public:
     void set_initial_values(std::span<const double> f, Rng& rng);
 
     // §5 A: RL = levy_scale * Lévy(N x D) (row by row, u then v per entry) and
-    // a2 = -1 - t/T.
+    // a2 = -1 - t/T. The stream advances past the N x D steps at once, but a
+    // row is computed only when read (only Eq. 3a reads one): from the saved
+    // position of its draws, so its values are those of drawing the whole
+    // matrix here, and every later draw is unchanged.
     void begin_generation(Rng& rng);
     // §5 B.1-5: the main-sweep candidate of individual i, written to cand.
     MoveInfo main_candidate(int i, Rng& rng, std::span<double> cand);
@@ -152,6 +157,7 @@ public:
 
 private:
     void draw_binary_mask(Rng& rng);  // U_j = [U' > U''], D then D uniforms
+    const double* levy_row(int i);    // row i of RL, computed on first use
 
     Settings s_;
     std::span<const double> lb_, ub_;
@@ -164,7 +170,9 @@ private:
     double best_f_;
     Archive archive_;
     LevyStep levy_;
-    std::vector<double> rl_;   // N x D
+    std::vector<double> rl_;   // N x D, the rows computed so far this generation
+    std::vector<unsigned char> rl_ready_;  // per row: computed
+    std::uint64_t rl_state_ = 0;           // Rng state at the first draw of RL
     double a2_ = -1;
     double last_r2_ = 0, last_m_ = 1;
     std::vector<double> ua_, ub2_;  // scratch for the binary mask

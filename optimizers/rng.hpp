@@ -54,6 +54,10 @@ public:
 
     constexpr std::uint64_t state() const noexcept { return state_; }
 
+    // Skips k values of next() in O(1) (the state is a counter): the stream
+    // then goes on exactly as after k calls of next().
+    constexpr void discard(std::uint64_t k) noexcept { state_ += k * kGamma; }
+
     // [0, 1), 53 random bits.
     constexpr double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
     // (0, 1): never 0, never 1.

@@ -151,9 +151,15 @@ void SiMIDCS::minimise(EvalContext& ctx) {
 
     // All buffers once per run; nothing is allocated inside the iterations.
     std::vector<double> X(N * D), f(N), Xm(N * D), S(N * N), fm(N), Xtmp(N * D), ftmp(N);
+    // The previous snapshot and its squared distances: each iteration's matrix
+    // is updated from them, recomputing only the rows that moved (bit for bit
+    // the full matrix, see update_squared_distance_matrix).
+    std::vector<double> Xm_prev(N * D), Ssq(N * N), Ssq_prev(N * N);
+    std::vector<unsigned char> same_rows(N);
+    bool have_prev = false;
     std::vector<double> V(s_.generational ? N * D : D), fv(N), rp1(D), rp2(D), rp_old(2 * D, 0.0), C(D);
     std::vector<std::size_t> order(N);
-    std::vector<double> scratch(N);
+    std::vector<double> scratch(2 * N);  // attraction_repulsion's
     std::vector<double> phi(N);
     for (int r = 1; r <= n; ++r) phi[static_cast<std::size_t>(r - 1)] = dcs::phi(r, n);
 
@@ -190,10 +196,19 @@ void SiMIDCS::minimise(EvalContext& ctx) {
         std::size_t g = 0;           // 5.1 step 2: index of the current best
         double f_best = f[0];
         const double lambda = dcs::lambda(progress);  // step 3, Eq. 39
+        Xm.swap(Xm_prev);                              // keep the previous snapshot
         Xm = X;                                        // step 4: snapshot and distances
-        squared_distance_matrix(Xm, N, D, S);
+        if (have_prev) {
+            // Row r of Xm was row order[r] of the previous snapshot, unless it moved.
+            Ssq.swap(Ssq_prev);
+            update_squared_distance_matrix(Xm, Xm_prev, Ssq_prev, order, N, D, Ssq, same_rows);
+        } else {
+            squared_distance_matrix(Xm, N, D, Ssq);
+            have_prev = true;
+        }
         if (s_.ar_euclidean)
-            for (double& s : S) s = std::sqrt(s);
+            for (std::size_t e = 0; e < N * N; ++e) S[e] = std::sqrt(Ssq[e]);
+        const std::vector<double>& dist = s_.ar_euclidean ? S : Ssq;
         if (s_.ar_snapshot_fitness) fm = f;
         const auto k_t = static_cast<std::size_t>(simidcs::neighbour_count(tc, t_max, n, s_.ceil_neighbours));
 
@@ -331,7 +346,7 @@ void SiMIDCS::minimise(EvalContext& ctx) {
                         if (!have_c) {
                             // Step 2, Eq. 58: snapshot positions and distances, live fitness.
                             attraction_repulsion(Xm, D, s_.ar_snapshot_fitness ? fm : f, i, k_t,
-                                                 std::span<const double>(S).subspan(i * N, N), ar_scale, C, scratch);
+                                                 std::span<const double>(dist).subspan(i * N, N), ar_scale, C, scratch);
                             have_c = true;
                         }
                         v[d] = xi[d] + C[d];
