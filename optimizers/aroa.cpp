@@ -95,7 +95,7 @@ void AROA::minimise(EvalContext& ctx) {
     std::vector<double> X(N * D), F(N), Xmem(N * D), Fmem(N), Dist(N * N), Xpre(N * D), mask(N * D);
     std::vector<double> nvec(D), range(D), x_best(D);
     std::vector<std::size_t> nb(N), nb_scratch(N);
-    std::vector<double> scratch(2 * N);  // attraction_repulsion's
+    std::vector<double> scratch(N);
     // The population of the last distance matrix and that matrix: each
     // iteration recomputes only the rows that changed since (bit for bit the
     // full matrix, see update_squared_distance_matrix).

@@ -2,7 +2,6 @@
 #include "optimizers/attraction_repulsion.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <numeric>
 
@@ -108,11 +107,6 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
     std::fill(out.begin(), out.end(), 0.0);
     const double dmax = *std::max_element(dist_row.begin(), dist_row.end());
     if (!(dmax > 0.0) || k <= 1) return;  // degenerate row (AROA.md 5.1), or only i itself
-    // scratch: [0, n) the selection copy, then one flag per listed j; [n, 2n)
-    // the listed indices (exact as doubles). No allocation once sized.
-    scratch.resize(2 * n);
-    double* flag = scratch.data();
-    double* listed = scratch.data() + n;
     // Membership in the first k of a stable ascending sort: every entry below
     // the k-th smallest value, and of the entries equal to it the lowest-index
     // ones, as many as fit. One selection on the plain values finds it.
@@ -120,22 +114,16 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
     double threshold = dmax;
     std::size_t ties_left = n;
     if (!everyone) {
-        std::copy(dist_row.begin(), dist_row.end(), flag);
-        threshold = kth_smallest(std::span<double>(flag, n), k - 1);
+        scratch.assign(dist_row.begin(), dist_row.end());  // no allocation once sized
+        threshold = kth_smallest(scratch, k - 1);
         std::size_t below = 0;
         for (double v : dist_row) below += v < threshold;
         ties_left = k - below;
     }
-    // A j outside the neighbourhood adds (p_i - p_j) * 0 = +-0, which leaves
-    // every sum unchanged (out starts at +0 and a sum is -0 only if both terms
-    // are), as long as p_i - p_j is finite: it is when the whole row is (a
-    // finite sum of squares has finite terms). Then only the members are
-    // listed; otherwise (overflow, NaN) every j is, as the dense sum does.
-    bool finite = std::isfinite(dmax);
-    for (double v : dist_row) finite &= v <= dmax;  // false on NaN
-    // Pass 1: list the members (every j if the row is not finite), branch-free,
-    // in index order, each with its membership flag.
-    std::size_t m = 0;
+    // Pass 1: the scalar weight of every j (0 outside the neighbourhood), into
+    // scratch (the selection copy is no longer needed). Nearly branch-free.
+    scratch.resize(n);
+    const double fi = F[i];
     for (std::size_t j = 0; j < n; ++j) {
         const double dj = dist_row[j];
         bool in = everyone || dj < threshold;
@@ -143,18 +131,13 @@ void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<co
             in = true;
             --ties_left;
         }
-        flag[m] = in ? 1.0 : 0.0;
-        listed[m] = static_cast<double>(j);
-        m += static_cast<std::size_t>(in || !finite);
-    }
-    // Pass 2: out = sum_j (p_i - p_j) w_j over the listed j in index order;
-    // j = i adds exactly 0.
-    const double fi = F[i];
-    const double* pi = P.data() + i * d;
-    for (std::size_t q = 0; q < m; ++q) {
-        const auto j = static_cast<std::size_t>(listed[q]);
         const double s = static_cast<double>(F[j] > fi) - static_cast<double>(F[j] < fi);
-        const double w = flag[q] != 0.0 ? scale * s * (1.0 - dist_row[j] / dmax) : 0.0;
+        scratch[j] = in ? scale * s * (1.0 - dj / dmax) : 0.0;
+    }
+    // Pass 2: out = sum_j (p_i - p_j) w_j in index order; j = i adds exactly 0.
+    const double* pi = P.data() + i * d;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double w = scratch[j];
         const double* pj = P.data() + j * d;
         for (std::size_t c = 0; c < d; ++c) out[c] += (pi[c] - pj[c]) * w;
     }

@@ -39,9 +39,8 @@ std::size_t update_squared_distance_matrix(std::span<const double> X, std::span<
                                            std::vector<unsigned char>& same);
 
 // Writes out (size d) = n_i as defined above. P row-major (n rows), F size n,
-// dist_row size n, 1 <= k <= n. `scratch` is resized to 2n on demand (no
-// allocation once it has that size). Only the k neighbours are summed: the
-// others add exactly +-0 when the row is finite (see the .cpp).
+// dist_row size n, 1 <= k <= n. `scratch` is resized to n on demand (no
+// allocation once it has that size).
 void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
                           std::size_t k, std::span<const double> dist_row, double scale, std::span<double> out,
                           std::vector<double>& scratch);

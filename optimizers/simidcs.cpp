@@ -159,7 +159,7 @@ void SiMIDCS::minimise(EvalContext& ctx) {
     bool have_prev = false;
     std::vector<double> V(s_.generational ? N * D : D), fv(N), rp1(D), rp2(D), rp_old(2 * D, 0.0), C(D);
     std::vector<std::size_t> order(N);
-    std::vector<double> scratch(2 * N);  // attraction_repulsion's
+    std::vector<double> scratch(N);
     std::vector<double> phi(N);
     for (int r = 1; r <= n; ++r) phi[static_cast<std::size_t>(r - 1)] = dcs::phi(r, n);
 

@@ -61,6 +61,10 @@ TEST(Levy, StepIsUOverAbsVToTheOneOverBetaDrawnInThatOrder) {
         EXPECT_EQ(levy.step(rng), u / std::pow(std::abs(v), 1 / 1.5));
     }
     EXPECT_EQ(rng.state(), copy.state());
+    // One step consumes kDrawsPerStep values (MSA skips its Lévy matrix by that count).
+    Rng skipped(99);
+    skipped.discard(100 * LevyStep::kDrawsPerStep);
+    EXPECT_EQ(skipped.state(), rng.state());
 }
 
 TEST(Levy, BetaOneIsAStandardCauchy) {

@@ -93,4 +93,15 @@ TEST(Rng, PermutationIsAPermutation) {
     EXPECT_NE(p, sorted);
 }
 
+TEST(Rng, DiscardSkipsExactlyThatManyDraws) {
+    // discard(k) leaves the generator where k calls of next() would.
+    for (std::uint64_t k : {0ULL, 1ULL, 7ULL, 1000ULL}) {
+        mh::Rng a(123), b(123);
+        for (std::uint64_t q = 0; q < k; ++q) a.next();
+        b.discard(k);
+        EXPECT_EQ(a.state(), b.state()) << k;
+        EXPECT_EQ(a.uniform(), b.uniform()) << k;
+    }
+}
+
 }  // namespace

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -316,6 +318,39 @@ TEST(AttractionRepulsion, SelectionAgreesWithNthElement) {
                 ASSERT_EQ(b, s);  // a permutation of the input
             }
         }
+    }
+}
+
+TEST(AttractionRepulsion, UpdatedDistanceMatrixIsBitForBitTheFullOne) {
+    // SiMIDCS and AROA update each iteration's matrix from the previous one:
+    // rows permuted (SiMIDCS's rank sort) and a few moved. Every entry must be
+    // exactly what the full computation gives.
+    mh::Rng rng(5);
+    const std::size_t n = 23, d = 7;
+    std::vector<double> prev(n * d), X(n * d), prev_S(n * n), S(n * n), full(n * n);
+    std::vector<unsigned char> same;
+    for (double& x : prev) x = rng.uniform(-100, 100);
+    mh::squared_distance_matrix(prev, n, d, prev_S);
+    for (int rep = 0; rep < 20; ++rep) {
+        const auto perm = rng.permutation(static_cast<int>(n));
+        std::vector<std::size_t> map(perm.begin(), perm.end());
+        const bool identity = rep % 4 == 0;
+        std::size_t moved = 0;
+        for (std::size_t r = 0; r < n; ++r) {
+            const std::size_t src = identity ? r : map[r];
+            std::copy_n(prev.begin() + static_cast<std::ptrdiff_t>(src * d), d, X.begin() + static_cast<std::ptrdiff_t>(r * d));
+            if (rng.uniform() < 0.3) {  // this row moved
+                X[r * d + rng.below(d)] += rng.uniform(-1, 1);
+                ++moved;
+            }
+        }
+        const std::size_t recomputed = mh::update_squared_distance_matrix(
+            X, prev, prev_S, identity ? std::span<const std::size_t>{} : std::span<const std::size_t>(map), n, d, S, same);
+        mh::squared_distance_matrix(X, n, d, full);
+        EXPECT_EQ(recomputed, moved);
+        for (std::size_t e = 0; e < n * n; ++e) ASSERT_EQ(std::bit_cast<std::uint64_t>(S[e]), std::bit_cast<std::uint64_t>(full[e])) << rep << " " << e;
+        prev.swap(X);
+        prev_S.swap(S);
     }
 }
 
