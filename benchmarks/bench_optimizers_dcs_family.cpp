@@ -3,7 +3,8 @@
 // population never collapses onto one clipped corner, which would make the
 // attraction-repulsion term trivially zero), at the CEC2022 setting N = 100, D = 10 and the UAV
 // setting N = 30, D = 3 (../shared/specs/uav.md section 4). One benchmark
-// iteration is one whole run of max_fes = 100 N evaluations; the counter
+// iteration is one whole run of max_fes = 100 N evaluations (the *_Protocol
+// ones: 2000 N); the counter
 // "per_iter" is the time of one optimizer iteration (N evaluations for DCS and
 // SiMIDCS, 2N for AROA), i.e. essentially the optimizer's own bookkeeping.
 // RandomSearch gives the framework's floor for N evaluations in batches.
@@ -19,10 +20,10 @@ namespace {
 
 using mh::test::Sphere;
 
-void run(benchmark::State& state, const char* name, double evals_per_iteration_factor) {
+void run(benchmark::State& state, const char* name, double evals_per_iteration_factor, long long budget_factor = 100) {
     const int n = static_cast<int>(state.range(0));
     const int d = static_cast<int>(state.range(1));
-    const long long max_fes = 100LL * n;
+    const long long max_fes = budget_factor * n;
     Sphere p(d, -100, 100, 1.0);
     auto opt = mh::Registry::instance().create(name);
     std::uint64_t seed = 1;
@@ -42,6 +43,14 @@ void BM_AROA(benchmark::State& s) { run(s, "AROA", 2); }
 void BM_RandomSearch(benchmark::State& s) { run(s, "RandomSearch", 1); }
 
 BENCHMARK(BM_SiMIDCS)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
+
+// The CEC 2022 competition's budget at D = 10 (200,000 = 2000 N evaluations):
+// late in such a run few individuals move per iteration, which the
+// incremental distance matrices of SiMIDCS and AROA exploit.
+void BM_SiMIDCS_Protocol(benchmark::State& s) { run(s, "SiMIDCS", 1, 2000); }
+void BM_AROA_Protocol(benchmark::State& s) { run(s, "AROA", 2, 2000); }
+BENCHMARK(BM_SiMIDCS_Protocol)->Args({100, 10})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AROA_Protocol)->Args({100, 10})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DCS)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AROA)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RandomSearch)->Args({100, 10})->Args({30, 3})->Unit(benchmark::kMicrosecond);
