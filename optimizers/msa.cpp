@@ -66,7 +66,8 @@ Search::Search(const Settings& s, std::span<const double> lb, std::span<const do
       x_(static_cast<std::size_t>(n) * lb.size()), fit_(static_cast<std::size_t>(n), kInf),
       best_(lb.size(), 0.0),  // the reference's Best_P = zeros(1, dim)
       best_f_(kInf), archive_(s.archive_capacity, static_cast<int>(lb.size())), levy_(s.beta),
-      rl_(x_.size()), rl_ready_(static_cast<std::size_t>(n), 0), ua_(lb.size()), ub2_(lb.size()), mask_(lb.size()) {
+      // RL reads 0 until the first begin_generation (every row "computed").
+      rl_(x_.size()), rl_ready_(static_cast<std::size_t>(n), 1), ua_(lb.size()), ub2_(lb.size()), mask_(lb.size()) {
     if (n < 4) throw std::invalid_argument(fmt::format("MSA: population must be at least 4 (got {}); "
                                                        "four pairwise distinct indices are drawn", n));
 }
