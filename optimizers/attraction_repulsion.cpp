@@ -2,6 +2,7 @@
 #include "optimizers/attraction_repulsion.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 
 namespace mh {
@@ -46,21 +47,57 @@ double kth_smallest(std::span<double> a, std::size_t k) {
     return a[k];
 }
 
+namespace {
+
+// ||a - b||^2 summed in coordinate order: the one expression of every entry.
+double squared_distance(const double* a, const double* b, std::size_t d) {
+    double s = 0.0;
+    for (std::size_t c = 0; c < d; ++c) {
+        const double t = a[c] - b[c];
+        s += t * t;
+    }
+    return s;
+}
+
+}  // namespace
+
 void squared_distance_matrix(std::span<const double> X, std::size_t n, std::size_t d, std::span<double> S) {
     for (std::size_t i = 0; i < n; ++i) {
         S[i * n + i] = 0.0;
         const double* xi = X.data() + i * d;
         for (std::size_t j = i + 1; j < n; ++j) {
-            const double* xj = X.data() + j * d;
-            double s = 0.0;
-            for (std::size_t c = 0; c < d; ++c) {
-                const double t = xi[c] - xj[c];
-                s += t * t;
-            }
+            const double s = squared_distance(xi, X.data() + j * d, d);
             S[i * n + j] = s;
             S[j * n + i] = s;
         }
     }
+}
+
+std::size_t update_squared_distance_matrix(std::span<const double> X, std::span<const double> prev_X,
+                                           std::span<const double> prev_S, std::span<const std::size_t> map,
+                                           std::size_t n, std::size_t d, std::span<double> S,
+                                           std::vector<unsigned char>& same) {
+    same.resize(n);  // no allocation once sized
+    std::size_t recomputed = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+        const std::size_t src = map.empty() ? r : map[r];
+        same[r] = std::memcmp(X.data() + r * d, prev_X.data() + src * d, d * sizeof(double)) == 0 ? 1 : 0;
+        recomputed += same[r] ? 0 : 1;
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+        S[r * n + r] = 0.0;
+        const double* xr = X.data() + r * d;
+        const std::size_t src_r = map.empty() ? r : map[r];
+        for (std::size_t s = r + 1; s < n; ++s) {
+            // Bitwise equal rows give the same value; (a - b)^2 == (b - a)^2
+            // exactly, so the pair's orientation in prev_S does not matter.
+            const double v = same[r] && same[s] ? prev_S[src_r * n + (map.empty() ? s : map[s])]
+                                                : squared_distance(xr, X.data() + s * d, d);
+            S[r * n + s] = v;
+            S[s * n + r] = v;
+        }
+    }
+    return recomputed;
 }
 
 void attraction_repulsion(std::span<const double> P, std::size_t d, std::span<const double> F, std::size_t i,
