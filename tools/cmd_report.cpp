@@ -25,6 +25,7 @@ struct ReportArgs {
     bool no_html = false;
     double alpha = 0.05;
     std::string digits = "auto";
+    std::string convergence = "median";
 };
 
 struct CompareArgs {
@@ -47,6 +48,10 @@ void setup(CLI::App& app) {
     report->add_option("--digits", ra->digits,
                        "Significant digits in the tables: N (1-17), or auto: per problem as many (4-10) as it takes to "
                        "tell its values apart")->capture_default_str();
+    report->add_option("--convergence", ra->convergence,
+                       "The line of the convergence figures: median (with the inter-quartile band) or mean (no band)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"median", "mean"}));
     report->callback([ra] {
         analysis::ReportOptions o;
         if (ra->digits != "auto") {
@@ -69,6 +74,8 @@ void setup(CLI::App& app) {
         o.transposed = ra->transpose;
         o.html = !ra->no_html;
         o.alpha = ra->alpha;
+        o.figure_options.convergence =
+            ra->convergence == "mean" ? analysis::ConvergenceCentre::mean : analysis::ConvergenceCentre::median;
         const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
         fmt::print("{}", out.markdown);
         std::fflush(stdout);

@@ -1,6 +1,8 @@
-// Figures of a study through gnuplot: per (problem, dimension) the mean-error
-// convergence curves of every algorithm (log y, like the seed paper's Fig. 12)
-// and box plots of the final errors. Each figure NAME comes as NAME.dat (the
+// Figures of a study through gnuplot: per (problem, dimension) the convergence
+// curves of every algorithm (the median best-so-far error with its
+// inter-quartile band, or the mean; log y, like the seed paper's Fig. 12) and
+// box plots of the final errors; the y axis and the algorithms' styles come
+// from figure_style.hpp. Each figure NAME comes as NAME.dat (the
 // data), NAME.gp (the script) and, when gnuplot runs, NAME.png and NAME.svg.
 // `cd DIR/figures && gnuplot NAME.gp` regenerates a figure.
 #pragma once
@@ -18,9 +20,15 @@ namespace mh::analysis {
 // errors below 1e-8 as zero).
 inline constexpr double kPlotErrorFloor = 1e-8;
 
+// The line of a convergence figure: the median over the runs with the band
+// between the quartiles (the default), or the mean without a band
+// (`mhbench report --convergence mean`).
+enum class ConvergenceCentre { median, mean };
+
 struct FigureOptions {
     std::string gnuplot = "gnuplot";  // program name (searched in PATH) or path
     bool run_gnuplot = true;          // false: write data and scripts only
+    ConvergenceCentre convergence = ConvergenceCentre::median;
 };
 
 struct FigureResult {
@@ -38,7 +46,8 @@ struct FigureFiles {
     std::string name, data, script;
     bool svg = true;  // the script writes NAME.svg too (false: PNG only, e.g. for big heat maps)
 };
-std::optional<FigureFiles> convergence_figure(const Report& report, const std::string& problem, int dim);
+std::optional<FigureFiles> convergence_figure(const Report& report, const std::string& problem, int dim,
+                                              ConvergenceCentre centre = ConvergenceCentre::median);
 FigureFiles boxplot_figure(const Report& report, const std::string& problem, int dim);
 
 // Writes NAME.dat and NAME.gp of every figure into `dir`, then (with

@@ -2,6 +2,7 @@
 #include "experiments/analysis/report_reader.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -75,6 +76,11 @@ ResultRecord read_result(const JsonField& r) {
             if (!b.value().is_boolean()) b.fail("expected true or false");
             rec.best_in_box = b.value().get<bool>();
             if (run.has("in_box_error")) rec.in_box_error = run["in_box_error"].number();
+        }
+        if (run.has("trace")) {
+            const JsonField t = run["trace"];
+            for (std::size_t k = 0; k < t.size(); ++k)
+                rec.trace.push_back(t[k].value().is_null() ? std::numeric_limits<double>::quiet_NaN() : t[k].number());
         }
         out.runs.push_back(rec);
     }

@@ -26,6 +26,9 @@ struct RunRecord {
     double fes = 0;
     std::optional<bool> best_in_box;  // absent in reports of older run logs
     double in_box_error = std::numeric_limits<double>::quiet_NaN();
+    // The best-so-far error at each of the result's convergence.fes (NaN where
+    // the report has null); empty in reports without per-run traces.
+    std::vector<double> trace;
 };
 
 struct Convergence {
