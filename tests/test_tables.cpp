@@ -107,6 +107,33 @@ TEST(StudyStatistics, Json) {
     EXPECT_EQ(j["counts"][1]["equal"], 1);
 }
 
+// A study of costs with no known optimum (the UAV path cost: "optimum": null)
+// compares best values: no table, caption, legend or statistics.json calls them errors.
+TEST(Tables, NoKnownOptimumNeverSaysError) {
+    nlohmann::json j = mh::test::make_report_json(
+        {"A", "B", "C_x"}, {"P1", "P2"},
+        {fr("A", "P1", {1, 2, 3, 4, 5}), fr("A", "P2", {10, 20, 30, 40, 50}), fr("B", "P1", {6, 7, 8, 9, 10}),
+         fr("B", "P2", {1, 2, 3, 4, 5}), fr("C_x", "P1", {11, 13, 13, 13, 15}), fr("C_x", "P2", {1.5, 2.5, 3.5, 4.5, 5.5})},
+        std::string("B"), 5);
+    for (auto& r : j["results"]) r["optimum"] = nullptr;
+    const Report rep = parse_report(j, "cost/report.json");
+    const StudyStatistics s = compute_statistics(rep, "B");
+    for (const TableStatistic which : {TableStatistic::mean, TableStatistic::std}) {
+        const TableModel t = build_table(rep, s, 10, which);
+        for (const std::string& text : {to_markdown(t), to_markdown(t, true), to_latex(t), to_html(t)})
+            EXPECT_EQ(text.find("error"), std::string::npos) << text;
+    }
+    const std::string md = to_markdown(build_table(rep, s, 10, TableStatistic::mean));
+    EXPECT_NE(md.find("final best value (no known optimum)"), std::string::npos) << md;
+    EXPECT_NE(md.find("up = significantly lower best values"), std::string::npos) << md;
+    EXPECT_NE(md.find("algorithms (mean best values)"), std::string::npos) << md;
+    const std::string st = to_json(s, rep).dump();
+    EXPECT_EQ(st.find("error"), std::string::npos) << st;
+    // the same study with optima: errors
+    EXPECT_NE(to_markdown(build_table(fixture(), compute_statistics(fixture(), "B"), 10, TableStatistic::mean)).find("(mean errors)"),
+              std::string::npos);
+}
+
 TEST(Tables, MeanTableModel) {
     const Report rep = fixture();
     const StudyStatistics s = compute_statistics(rep, "B");

@@ -109,8 +109,16 @@ nlohmann::json to_json(const StudyStatistics& s, const Report& report) {
     j["study"] = report.study.name;
     j["baseline"] = s.baseline;
     j["alpha"] = s.alpha;
-    j["sign_meaning"] = "+: the algorithm's final errors are significantly lower than the baseline's (two-sided Wilcoxon "
-                        "rank-sum, p < alpha, lower mean rank); -: significantly higher; =: no significant difference";
+    // A study with no known optimum (e.g. the UAV path cost) compares best values, not errors.
+    const auto errors_at = [&](int dim) {
+        return std::any_of(report.results.begin(), report.results.end(),
+                           [&](const ResultRecord& r) { return r.dim == dim && r.optimum.has_value(); });
+    };
+    const bool errors = std::any_of(report.results.begin(), report.results.end(),
+                                    [](const ResultRecord& r) { return r.optimum.has_value(); });
+    j["sign_meaning"] = fmt::format("+: the algorithm's final {} are significantly lower than the baseline's (two-sided Wilcoxon "
+                                    "rank-sum, p < alpha, lower mean rank); -: significantly higher; =: no significant difference",
+                                    errors ? "errors" : "best values");
     nlohmann::json w = nlohmann::json::array();
     for (const auto& c : s.wilcoxon) {
         w.push_back({{"algorithm", c.algorithm}, {"problem", c.problem}, {"dim", c.dim},
@@ -128,7 +136,7 @@ nlohmann::json to_json(const StudyStatistics& s, const Report& report) {
     j["counts"] = std::move(counts);
     nlohmann::json fr = nlohmann::json::array();
     for (const auto& f : s.friedman) {
-        nlohmann::json e{{"dim", f.dim}, {"algorithms", f.algorithms}, {"problems", f.problems}, {"values", "mean error"}};
+        nlohmann::json e{{"dim", f.dim}, {"algorithms", f.algorithms}, {"problems", f.problems}, {"values", errors_at(f.dim) ? "mean error" : "mean best value"}};
         if (f.result) {
             nlohmann::json ranks = nlohmann::json::object();
             for (std::size_t i = 0; i < f.algorithms.size(); ++i) ranks[f.algorithms[i]] = f.result->mean_ranks[i];

@@ -112,10 +112,10 @@ std::string caption(const TableModel& t) {
 std::string legend(const TableModel& t) {
     std::string s = "Best three per problem: 1st bold, 2nd italic, 3rd underlined. ";
     if (t.statistic == TableStatistic::mean)
-        s += fmt::format("Arrows against {}: up = significantly lower errors, down = significantly higher, "
+        s += fmt::format("Arrows against {}: up = significantly lower {}, down = significantly higher, "
                          "approx = no significant difference (two-sided Wilcoxon rank-sum test, alpha = {}); "
                          "+/=/- counts these per algorithm.",
-                         t.baseline, t.alpha);
+                         t.baseline, t.errors ? "errors" : "best values", t.alpha);
     else
         s += fmt::format("Arrows against {}: up = smaller standard deviation, down = larger, approx = equal.", t.baseline);
     bool outside = false;
@@ -133,8 +133,8 @@ std::string friedman_line(const TableModel& t, bool latex) {
     if (!f.result) return fmt::format("Friedman test not computed: {}.", f.note);
     const auto& r = *f.result;
     const std::string chi = latex ? "$\\chi^2$" : "χ²";
-    std::string s = fmt::format("Friedman test over {} problems and {} algorithms (mean errors): {} = {:.4f} (df {}), p = {:.3e}",
-                                f.problems.size(), f.algorithms.size(), chi, r.chi2, r.df, r.p);
+    std::string s = fmt::format("Friedman test over {} problems and {} algorithms (mean {}): {} = {:.4f} (df {}), p = {:.3e}",
+                                f.problems.size(), f.algorithms.size(), t.errors ? "errors" : "best values", chi, r.chi2, r.df, r.p);
     if (std::isfinite(r.f))
         s += fmt::format("; Iman-Davenport F = {:.4f} (df {}, {}), p = {:.3e}", r.f, r.f_df1, r.f_df2, r.f_p);
     else
