@@ -1,4 +1,4 @@
-// `mhbench report DIR` (tables, statistics, figures) and
+// `mhbench report DIR` (tables, statistics, figures; on a UAV study its report.html) and
 // `mhbench compare-published DIR --table FILE` (our results against a published table).
 #include <cstdio>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "experiments/analysis/published.hpp"
 #include "experiments/analysis/report_outputs.hpp"
+#include "experiments/uav/uav_html_report.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -76,6 +77,12 @@ void setup(CLI::App& app) {
         o.alpha = ra->alpha;
         o.figure_options.convergence =
             ra->convergence == "mean" ? analysis::ConvergenceCentre::mean : analysis::ConvergenceCentre::median;
+        if (uav::is_uav_output_dir(ra->dir)) {  // a UAV study: its page (tables and maps are its run's outputs)
+            if (ra->no_html) throw std::invalid_argument(fmt::format("{} holds a UAV study: `mhbench report` writes only its "
+                                                                     "report.html there (drop --no-html)", ra->dir));
+            fmt::print(stderr, "mhbench: wrote {}\n", uav::write_uav_html_report(ra->dir).string());
+            return;
+        }
         const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
         fmt::print("{}", out.markdown);
         std::fflush(stdout);

@@ -246,7 +246,7 @@ FigureFiles boxplot_figure(const Report& report, const std::string& problem, int
                "set boxwidth 0.6\n" +
                fmt::format("set xrange [0.4:{}]\n", gp_number(static_cast<double>(cells.size()) + 0.6)) + tics +
                // room for the algorithm names, rotated by 35 degrees (in character widths and heights)
-               fmt::format("set bmargin {}\nset rmargin {}\n", 2 + (longest * 45 + 99) / 100, 2 + (last * 7 + 9) / 10) +
+               fmt::format("set bmargin {}\nset rmargin {}\n", 3 + (longest + 3) / 4, 2 + (last * 7 + 9) / 10) +
                "unset key\n" + script_outputs(plot);
     return f;
 }

@@ -51,21 +51,143 @@ th:first-child, td:first-child { text-align: left; }
 thead th { background: #f2f2f2; }
 .legend { font-size: 0.85em; color: #555; max-width: 60em; }
 .settings td, .settings th { text-align: left; vertical-align: top; }
-figure { display: inline-block; margin: 0.5em; vertical-align: top; }
-figure svg { max-width: 560px; height: auto; }
+figure { margin: 1em 0; max-width: 900px; }
+figure svg, figure img { display: block; width: 100%; height: auto; }
 figcaption { font-size: 0.8em; color: #555; }
 pre { background: #f7f7f7; padding: 0.8em; overflow-x: auto; font-size: 0.8em; }
 nav a { margin-right: 1em; }
 )";
 
+// Inline Markdown: `code`, **bold**, *italic* (the text already escaped).
+std::string inline_markup(const std::string& text) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto close = [&](const std::string& mark) { return text.find(mark, i + mark.size()); };
+        if (text[i] == '`') {
+            if (const auto e = close("`"); e != std::string::npos) {
+                out += "<code>" + text.substr(i + 1, e - i - 1) + "</code>";
+                i = e + 1;
+                continue;
+            }
+        } else if (text.compare(i, 2, "**") == 0) {
+            if (const auto e = close("**"); e != std::string::npos) {
+                out += "<b>" + inline_markup(text.substr(i + 2, e - i - 2)) + "</b>";
+                i = e + 2;
+                continue;
+            }
+        } else if (text[i] == '*' && i + 1 < text.size() && text[i + 1] != ' ') {
+            if (const auto e = close("*"); e != std::string::npos) {
+                out += "<i>" + inline_markup(text.substr(i + 1, e - i - 1)) + "</i>";
+                i = e + 1;
+                continue;
+            }
+        }
+        out += text[i++];
+    }
+    return out;
+}
+
+// The cells of a pipe-table line "| a | b |".
+std::vector<std::string> pipe_cells(std::string line) {
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (!line.empty() && line.front() == '|') line.erase(0, 1);
+    if (!line.empty() && line.back() == '|') line.pop_back();
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t bar = line.find('|', start);
+        std::string c = line.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+        const auto a = c.find_first_not_of(' '), b = c.find_last_not_of(' ');
+        cells.push_back(a == std::string::npos ? std::string() : c.substr(a, b - a + 1));
+        if (bar == std::string::npos) break;
+        start = bar + 1;
+    }
+    return cells;
+}
+
+std::string base64(const std::string& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                           static_cast<unsigned char>(bytes[i + 2]);
+        for (int k = 18; k >= 0; k -= 6) out += digits[(v >> k) & 63];
+    }
+    if (i < bytes.size()) {
+        unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+        if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+        out += digits[(v >> 18) & 63];
+        out += digits[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+    return out;
+}
+
 }  // namespace
+
+std::string html_page_start(const std::string& title) {
+    return fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+                       "<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
+                       html_text(title), kStyle);
+}
+
+std::string html_figure(const fs::path& figure_dir, const std::string& stem) {
+    std::string body;
+    if (fs::exists(figure_dir / (stem + ".svg"))) body = inline_svg(figure_dir / (stem + ".svg"));
+    else if (fs::exists(figure_dir / (stem + ".png")))
+        body = fmt::format("<img alt=\"{}\" src=\"data:image/png;base64,{}\">", html_text(stem),
+                           base64(read_file(figure_dir / (stem + ".png"))));
+    if (body.empty()) return "";
+    return "<figure>" + body + "<figcaption>" + html_text(stem) + "</figcaption></figure>\n";
+}
+
+std::string markdown_to_html(const std::string& markdown) {
+    std::istringstream in(markdown);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::string h, para;
+    const auto end_para = [&] {
+        if (!para.empty()) h += "<p>" + inline_markup(html_text(para)) + "</p>\n";
+        para.clear();
+    };
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const std::string& l = lines[i];
+        if (l.empty()) {
+            end_para();
+        } else if (l[0] == '#') {
+            end_para();
+            const std::size_t level = std::min<std::size_t>(l.find_first_not_of('#'), 4);
+            const std::string text = l.substr(std::min(l.size(), level + 1));
+            // one level below the page's own <h2> sections
+            h += fmt::format("<h{0}>{1}</h{0}>\n", std::min<std::size_t>(level + 2, 6), inline_markup(html_text(text)));
+        } else if (l[0] == '|' && i + 1 < lines.size() && lines[i + 1].rfind("|-", 0) == 0) {
+            end_para();
+            h += "<table>\n<thead><tr>";
+            for (const auto& c : pipe_cells(l)) h += "<th>" + inline_markup(html_text(c)) + "</th>";
+            h += "</tr></thead>\n<tbody>\n";
+            for (i += 2; i < lines.size() && !lines[i].empty() && lines[i][0] == '|'; ++i) {
+                h += "<tr>";
+                for (const auto& c : pipe_cells(lines[i])) h += "<td>" + inline_markup(html_text(c)) + "</td>";
+                h += "</tr>\n";
+            }
+            h += "</tbody>\n</table>\n";
+            --i;
+        } else {
+            para += (para.empty() ? "" : " ") + l;
+        }
+    }
+    end_para();
+    return h;
+}
 
 fs::path write_html_report(const fs::path& dir, const Report& report, const StudyStatistics& st, int digits) {
     const fs::path root = fs::is_directory(dir) ? dir : dir.parent_path();
     const nlohmann::json raw = nlohmann::json::parse(read_file(root / "report.json"));
     const auto& study = raw.at("study");
-    std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    h += fmt::format("<title>mhbench: {}</title>\n<style>{}</style>\n</head>\n<body>\n", html_text(report.study.name), kStyle);
+    std::string h = html_page_start("mhbench: " + report.study.name);
     h += fmt::format("<h1>mhbench study <code>{}</code></h1>\n", html_text(report.study.name));
     if (study.contains("description") && study["description"].is_string())
         h += "<p>" + html_text(study["description"].get<std::string>()) + "</p>\n";
@@ -109,8 +231,7 @@ fs::path write_html_report(const fs::path& dir, const Report& report, const Stud
     h += "<h2 id=\"figures\">Figures</h2>\n";
     const auto svgs = files(root / "figures", ".svg");
     if (svgs.empty()) h += "<p>No figures (written with --no-figures, or gnuplot is missing).</p>\n";
-    for (const auto& f : svgs)
-        h += "<figure>" + inline_svg(f) + "<figcaption>" + html_text(f.stem().string()) + "</figcaption></figure>\n";
+    for (const auto& f : svgs) h += html_figure(f.parent_path(), f.stem().string());
 
     // Comparisons with published tables (and placements) in the folder.
     h += "<h2 id=\"comparisons\">Comparisons with published tables</h2>\n";

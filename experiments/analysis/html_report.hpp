@@ -18,4 +18,13 @@ namespace mh::analysis {
 std::filesystem::path write_html_report(const std::filesystem::path& dir, const Report& report,
                                         const StudyStatistics& stats, int digits);
 
+// The pieces, shared with the UAV study's page (experiments/uav/uav_html_report.hpp):
+// the page's start (doctype, title, the inline style sheet, <body>), a figure
+// inlined from FIGURE_DIR/STEM.svg (else STEM.png as a data: URI) with its
+// caption, and the Markdown mhbench writes (headings, pipe tables, paragraphs;
+// `code`, **bold**, *italic*) as HTML.
+std::string html_page_start(const std::string& title);
+std::string html_figure(const std::filesystem::path& figure_dir, const std::string& stem);
+std::string markdown_to_html(const std::string& markdown);
+
 }  // namespace mh::analysis

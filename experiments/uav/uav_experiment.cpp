@@ -3,6 +3,7 @@
 // merge. Study files: uav_study.cpp; the run log: uav_runlog.cpp; metrics:
 // uav_metrics.cpp; the outputs: uav_report.cpp.
 #include "experiments/uav/uav_experiment.hpp"
+#include "experiments/uav/uav_html_report.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -308,7 +309,10 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
         }
     }
     write_uav_outputs(s, w, keep, options.out);
-    if (options.figures) draw_figures(s, w, keep, options.out);
+    if (options.figures) {
+        draw_figures(s, w, keep, options.out);
+        write_uav_html_report(options.out);  // the tables and the maps, in one page
+    }
     json timing = {{"flights_total", sum.flights_total},
                    {"flights_run", sum.flights_run},
                    {"flights_skipped", sum.flights_skipped},

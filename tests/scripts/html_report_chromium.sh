@@ -45,4 +45,14 @@ print(f"screenshot {width}x{height}, {distinct} distinct byte values, {dark} dar
 assert width == 1200 and height == 1600, "unexpected size"
 assert distinct > 20 and dark > 1000, "the page looks blank"
 PY
+# A UAV study's page: its outcome tables and its maps, inline.
+"$mhbench" run "$(dirname "$0")/../../experiments/studies/uav_smoke.json" --out "$tmp/uav" --threads 2 >/dev/null 2>&1
+test -s "$tmp/uav/report.html" || { echo "FAIL: the UAV study wrote no report.html" >&2; exit 1; }
+if grep -Eq '(src|href)="(https?:)?//' "$tmp/uav/report.html"; then
+  echo "FAIL: the UAV report.html refers to something outside the file" >&2; exit 1
+fi
+timeout 60 "$chromium" "${flags[@]}" --dump-dom "file://$tmp/uav/report.html" 2>/dev/null > "$tmp/uav_dom.html" || true
+grep -q "<title>mhbench: uav_smoke</title>" "$tmp/uav_dom.html" || { echo "FAIL: the UAV page has not the study's title" >&2; exit 1; }
+grep -q "<th>COLLISION_TERRAIN</th>" "$tmp/uav_dom.html" || { echo "FAIL: no outcome table in the UAV page" >&2; exit 1; }
+grep -q "<figcaption>mean_paths</figcaption>" "$tmp/uav_dom.html" || { echo "FAIL: no map in the UAV page" >&2; exit 1; }
 echo "report.html rendered by $("$chromium" --version 2>/dev/null | head -1)"
