@@ -2,21 +2,24 @@
 # Regenerate from this directory: gnuplot boxplot_F8_D10.gp   (writes boxplot_F8_D10.png and boxplot_F8_D10.svg)
 reset  # (several scripts may run in one gnuplot)
 if (!exists("outbase")) outbase = 'boxplot_F8_D10'
-floor = 1e-08  # errors below this are drawn at it (log axis); missing values stay missing
-clip(y) = (y != y ? NaN : (y > floor ? y : floor))
-set datafile missing '?'
+shift = 0  # plotted: value - shift (figure_style.hpp: choose_value_axis)
+floor = 1e-08  # drawn at the floor when below it (log axis); missing values stay missing
+yval(y) = (y != y ? NaN : (y - shift > floor ? y - shift : floor))
 set logscale y
 set format y '10^{%L}'
+set datafile missing '?'
 set grid
 set title 'F8 (D = 10): final errors of the runs' noenhanced
-set ylabel 'Final error'
+set ylabel 'Final error, log scale' noenhanced
 set style data boxplot
 set style boxplot outliers pointtype 7
 set pointsize 0.6
 set style fill solid 0.3 border -1
 set boxwidth 0.6
 set xrange [0.4:11.6]
-set xtics ('SiMIDCS' 1, 'DCS' 2, 'LSHADE_cnEpSin' 3, 'LSHADE_SPACMA' 4, 'AROA' 5, 'EO' 6, 'AHA' 7, 'EEFO' 8, 'GKSO' 9, 'MSA' 10, 'LSHADE' 11) rotate by -30 noenhanced
+set xtics ('SiMIDCS' 1, 'DCS' 2, 'LSHADE_cnEpSin' 3, 'LSHADE_SPACMA' 4, 'AROA' 5, 'EO' 6, 'AHA' 7, 'EEFO' 8, 'GKSO' 9, 'MSA' 10, 'LSHADE' 11) rotate by -35 left noenhanced
+set bmargin 7
+set rmargin 7
 unset key
 if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
     set terminal pngcairo size 1000,650 font ',11'
@@ -24,7 +27,17 @@ if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
     set terminal png size 1000,650
 }
 set output outbase.'.png'
-plot for [i=1:11] 'boxplot_F8_D10.dat' using (i):(clip(column(i))) lc i
+plot 'boxplot_F8_D10.dat' using (1):(yval(column(1))) lc rgb '#0b4f9c' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (2):(yval(column(2))) lc rgb '#d62828' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (3):(yval(column(3))) lc rgb '#1e8c3a' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (4):(yval(column(4))) lc rgb '#f28e00' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (5):(yval(column(5))) lc rgb '#7b2cbf' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (6):(yval(column(6))) lc rgb '#8b5a2b' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (7):(yval(column(7))) lc rgb '#e0529c' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (8):(yval(column(8))) lc rgb '#00a3b4' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (9):(yval(column(9))) lc rgb '#000000' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (10):(yval(column(10))) lc rgb '#9a9a00' dt 1 lw 1.2, \
+     'boxplot_F8_D10.dat' using (11):(yval(column(11))) lc rgb '#6fa8dc' dt 1 lw 1.2
 set terminal svg size 1000,650 dynamic font ',11'
 set output outbase.'.svg'
 replot
