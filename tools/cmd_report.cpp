@@ -1,4 +1,4 @@
-// `mhbench report DIR` (tables, statistics, figures) and
+// `mhbench report DIR` (tables, statistics, figures; on a UAV study its report.html) and
 // `mhbench compare-published DIR --table FILE` (our results against a published table).
 #include <cstdio>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "experiments/analysis/published.hpp"
 #include "experiments/analysis/report_outputs.hpp"
+#include "experiments/uav/uav_html_report.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -25,6 +26,7 @@ struct ReportArgs {
     bool no_html = false;
     double alpha = 0.05;
     std::string digits = "auto";
+    std::string convergence = "median";
 };
 
 struct CompareArgs {
@@ -47,6 +49,10 @@ void setup(CLI::App& app) {
     report->add_option("--digits", ra->digits,
                        "Significant digits in the tables: N (1-17), or auto: per problem as many (4-10) as it takes to "
                        "tell its values apart")->capture_default_str();
+    report->add_option("--convergence", ra->convergence,
+                       "The line of the convergence figures: median (with the inter-quartile band) or mean (no band)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"median", "mean"}));
     report->callback([ra] {
         analysis::ReportOptions o;
         if (ra->digits != "auto") {
@@ -69,6 +75,14 @@ void setup(CLI::App& app) {
         o.transposed = ra->transpose;
         o.html = !ra->no_html;
         o.alpha = ra->alpha;
+        o.figure_options.convergence =
+            ra->convergence == "mean" ? analysis::ConvergenceCentre::mean : analysis::ConvergenceCentre::median;
+        if (uav::is_uav_output_dir(ra->dir)) {  // a UAV study: its page (tables and maps are its run's outputs)
+            if (ra->no_html) throw std::invalid_argument(fmt::format("{} holds a UAV study: `mhbench report` writes only its "
+                                                                     "report.html there (drop --no-html)", ra->dir));
+            fmt::print(stderr, "mhbench: wrote {}\n", uav::write_uav_html_report(ra->dir).string());
+            return;
+        }
         const analysis::ReportOutputs out = analysis::write_report_outputs(ra->dir, o);
         fmt::print("{}", out.markdown);
         std::fflush(stdout);
