@@ -14,6 +14,8 @@
 
 #include "cec2022/functions.hpp"
 #include "cec2022/kernels_x86.hpp"
+#include "optimizers/printable.hpp"
+#include "optimizers/rng.hpp"
 
 namespace mh::cec2022 {
 
@@ -52,63 +54,79 @@ namespace {
 
 using detail::Instance;
 
-// Reads whitespace-separated numbers from `file`. rows == 0: the first `count`
-// numbers of the file, across lines. rows > 0: the first `count` numbers of
-// each of the first `rows` lines. Every shortfall or bad token is an error
-// naming the file, the line and what was expected.
-std::vector<double> read_numbers(const fs::path& file, std::size_t count, int rows, const std::string& what) {
+// The numbers of an official data file, row-major. The file must hold
+// exactly `rows` lines of `cols` numbers each (the size of the official file
+// for its function and dimension; blank lines at its end are allowed): a
+// file of another size (e.g. a D = 20 matrix copied over a D = 10 one) is an
+// error naming the file and the expected and found counts, a bad token one
+// naming the line. The file and the hash of its bytes go to `inputs`.
+std::vector<double> read_table(const fs::path& file, std::size_t rows, std::size_t cols, const std::string& what,
+                               std::vector<InputFile>& inputs) {
+    // The largest official file holds 4000 numbers (about 100 kB).
+    constexpr std::size_t kMaxBytes = 4u << 20;
+    std::error_code ec;
     std::ifstream in(file, std::ios::binary);
-    if (!in)
+    if (!in || fs::is_directory(file, ec))
         throw std::runtime_error(fmt::format("cec2022: cannot open '{}' ({} needed)", file.string(), what));
+    std::string text(kMaxBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes)
+        throw std::runtime_error(fmt::format("cec2022: {}: more than {} MiB, larger than any official data file ({})",
+                                             file.string(), kMaxBytes >> 20, what));
+    const auto expected = [&] {
+        return fmt::format("expected exactly {} line{} of {} numbers ({}, as in the official data)", rows,
+                           rows == 1 ? "" : "s", cols, what);
+    };
     std::vector<double> out;
-    out.reserve(count * static_cast<std::size_t>(rows > 0 ? rows : 1));
-    std::string line;
-    int lineno = 0;
-    std::size_t in_row = 0;
-    const std::size_t total = count * static_cast<std::size_t>(rows > 0 ? rows : 1);
-    while (out.size() < total && std::getline(in, line)) {
-        ++lineno;
-        in_row = 0;
-        std::size_t pos = 0;
-        while (pos < line.size()) {
-            while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r' ||
-                                         line[pos] == '\v' || line[pos] == '\f'))
-                ++pos;
-            if (pos >= line.size()) break;
-            std::size_t end = pos;
-            while (end < line.size() && !(line[end] == ' ' || line[end] == '\t' || line[end] == '\r' ||
-                                          line[end] == '\v' || line[end] == '\f'))
-                ++end;
-            if (rows > 0 && in_row >= count) break;  // rest of the row is not needed
-            const char* b = line.data() + pos;
-            const char* e = line.data() + end;
+    out.reserve(rows * cols);
+    std::vector<std::size_t> per_line;  // numbers on each line, up to the last non-blank one
+    std::size_t lines = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+        const std::size_t nl = std::min(text.find('\n', pos), text.size());
+        ++lines;
+        std::size_t count = 0;
+        auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+        for (std::size_t i = pos; i < nl;) {
+            while (i < nl && blank(text[i])) ++i;
+            if (i >= nl) break;
+            std::size_t end = i;
+            while (end < nl && !blank(text[end])) ++end;
+            const char* b = text.data() + i;
+            const char* e = text.data() + end;
             if (*b == '+') ++b;  // from_chars takes no leading '+'
             double v = 0;
             const auto r = std::from_chars(b, e, v);
             if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
                 throw std::runtime_error(fmt::format("cec2022: {}: line {}: '{}' is not a finite number ({})",
-                                                     file.string(), lineno, line.substr(pos, end - pos), what));
-            out.push_back(v);
-            ++in_row;
-            pos = end;
-            if (rows == 0 && out.size() == total) break;
+                                                     file.string(), lines, printable(text.substr(i, end - i)), what));
+            if (out.size() < rows * cols) out.push_back(v);
+            ++count;
+            i = end;
         }
-        if (rows > 0) {
-            if (in_row == 0 && line.find_first_not_of(" \t\r\v\f") == std::string::npos)
-                throw std::runtime_error(fmt::format("cec2022: {}: line {}: empty line, expected {} numbers ({})",
-                                                     file.string(), lineno, count, what));
-            if (in_row < count)
-                throw std::runtime_error(fmt::format("cec2022: {}: line {}: {} numbers, expected at least {} ({})",
-                                                     file.string(), lineno, in_row, count, what));
-        }
+        per_line.push_back(count);
+        pos = nl + 1;
     }
-    if (out.size() < total) {
-        if (rows > 0)
-            throw std::runtime_error(fmt::format("cec2022: {}: {} lines, expected at least {} lines of {} numbers ({})",
-                                                 file.string(), lineno, rows, count, what));
-        throw std::runtime_error(fmt::format("cec2022: {}: {} numbers, expected at least {} ({})", file.string(),
-                                             out.size(), total, what));
-    }
+    while (!per_line.empty() && per_line.back() == 0) per_line.pop_back();  // blank lines at the end
+    std::size_t total = 0;
+    for (auto c : per_line) total += c;
+    if (total != rows * cols || per_line.size() != rows)
+        throw std::runtime_error(fmt::format("cec2022: {}: {} numbers on {} line{}, {}", file.string(), total,
+                                             per_line.size(), per_line.size() == 1 ? "" : "s", expected()));
+    for (std::size_t l = 0; l < rows; ++l)
+        if (per_line[l] != cols)
+            throw std::runtime_error(fmt::format("cec2022: {}: line {}: {} numbers, {}", file.string(), l + 1,
+                                                 per_line[l], expected()));
+    inputs.push_back({fs::absolute(file).string(), fnv1a64(text)});
+    return out;
+}
+
+// The first `count` numbers of each of the first `rows` rows of a table of `cols` columns.
+std::vector<double> leading(const std::vector<double>& table, std::size_t cols, std::size_t rows, std::size_t count) {
+    std::vector<double> out;
+    for (std::size_t r = 0; r < rows; ++r)
+        out.insert(out.end(), table.begin() + static_cast<std::ptrdiff_t>(r * cols),
+                   table.begin() + static_cast<std::ptrdiff_t>(r * cols + count));
     return out;
 }
 
@@ -126,21 +144,28 @@ Instance load(int function, int dim, const fs::path& dir) {
     static constexpr std::array<int, 13> components = {0, 1, 1, 1, 1, 1, 1, 1, 1, 5, 3, 5, 6};
     d.components = components[static_cast<std::size_t>(function)];
     const auto k = static_cast<std::size_t>(d.components);
+    // The official files: a shift file holds one (F1-F7) or ten (F8-F12)
+    // lines of 100 numbers; a matrix file one D x D matrix (F1-F8) or ten
+    // (F9-F12; eight at D = 2), D numbers a line; a shuffle file D numbers.
+    constexpr std::size_t kShiftColumns = 100;
     const fs::path shift_file = dir / fmt::format("shift_data_{}.txt", function);
-    if (function <= 8)
-        d.shift = read_numbers(shift_file, n, 0, fmt::format("the shift vector of F{} at D = {}", function, dim));
-    else
-        d.shift = read_numbers(shift_file, n, d.components,
-                               fmt::format("{} shift vectors of F{} at D = {}, one a line", k, function, dim));
+    const auto shifts = read_table(shift_file, function <= 7 ? 1 : 10, kShiftColumns,
+                                   function <= 8 ? fmt::format("the shift vector of F{}", function)
+                                                 : fmt::format("the {} shift vectors of F{}, one a line", k, function),
+                                   d.inputs);
+    d.shift = leading(shifts, kShiftColumns, function <= 8 ? 1 : k, n);
     if (function != 3) {  // F3 never uses its matrix (QUIRK 1)
         const fs::path mfile = dir / fmt::format("M_{}_D{}.txt", function, dim);
-        d.matrix = read_numbers(mfile, k * n * n, 0,
-                                fmt::format("{} {}x{} rotation matri{} of F{}", k, dim, dim, k == 1 ? "x" : "ces",
-                                            function));
+        const std::size_t matrices = function <= 8 ? 1 : dim == 2 ? 8 : 10;
+        const auto m = read_table(mfile, matrices * n, n,
+                                  fmt::format("{} {}x{} rotation matri{} of F{}, {} used", matrices, dim, dim,
+                                              matrices == 1 ? "x" : "ces", function, k),
+                                  d.inputs);
+        d.matrix.assign(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(k * n * n));
     }
     if (function >= 6 && function <= 8) {
         const fs::path sfile = dir / fmt::format("shuffle_data_{}_D{}.txt", function, dim);
-        const auto s = read_numbers(sfile, n, 0, fmt::format("the shuffle of F{} at D = {}", function, dim));
+        const auto s = read_table(sfile, 1, n, fmt::format("the shuffle of F{} at D = {}", function, dim), d.inputs);
         std::vector<bool> seen(n, false);
         for (std::size_t i = 0; i < n; ++i) {
             const double v = s[i];
@@ -226,7 +251,9 @@ public:
         : Problem(fmt::format("cec2022:F{}", d.function), std::vector<double>(static_cast<std::size_t>(d.dim), lo),
                   std::vector<double>(static_cast<std::size_t>(d.dim), hi),
                   kBias[static_cast<std::size_t>(d.function - 1)]),
-          d_(std::move(d)) {}
+          d_(std::move(d)) {
+        set_inputs(d_.inputs);
+    }
 
     double evaluate(std::span<const double> x) const override {
         if (x.size() != static_cast<std::size_t>(d_.dim))

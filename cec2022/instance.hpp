@@ -5,6 +5,8 @@
 #include <array>
 #include <vector>
 
+#include "optimizers/problem.hpp"
+
 namespace mh::cec2022::detail {
 
 inline constexpr int kMaxDim = 20;
@@ -29,6 +31,8 @@ struct Instance {
     std::array<double, kMaxDim> zakharov_w{};
     // Composition: -1 / (2 dim delta^2) per component.
     std::array<double, kMaxComponents> cf_expcoef{};
+    // The data files read, with the hashes of their bytes (Problem::inputs()).
+    std::vector<InputFile> inputs;
 };
 
 }  // namespace mh::cec2022::detail

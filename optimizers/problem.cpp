@@ -18,6 +18,11 @@ Problem::Problem(std::string name, std::vector<double> lower, std::vector<double
         if (!std::isfinite(lower_[j]) || !std::isfinite(upper_[j]) || lower_[j] > upper_[j])
             throw std::invalid_argument(fmt::format("problem {}: bad bounds [{}, {}] in coordinate {}", name_,
                                                     lower_[j], upper_[j], j + 1));
+        if (!std::isfinite(upper_[j] - lower_[j]))
+            throw std::invalid_argument(fmt::format(
+                "problem {}: bounds [{}, {}] in coordinate {} are wider than a double holds (upper - lower "
+                "overflows, so uniform samples of the box would be infinite)",
+                name_, lower_[j], upper_[j], j + 1));
     }
 }
 

@@ -1,8 +1,10 @@
 // The problem contract: what every optimizer minimises.
 //
 // A Problem is a box-bounded real function f: R^D -> R with a name and, where
-// one is known, its optimum value f*. It knows nothing about suites, files,
-// logging or budgets (the EvalContext in context.hpp counts evaluations).
+// one is known, its optimum value f*. It knows nothing about suites, logging
+// or budgets (the EvalContext in context.hpp counts evaluations); a problem
+// built from data files names them (inputs()) so that a study can record
+// what its values depend on.
 //
 // Contract for implementations:
 //  * evaluate() and evaluate_batch() are const, allocate nothing and are safe
@@ -18,12 +20,23 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mh {
+
+// A file a problem was built from (e.g. an official CEC2022 data file) and
+// the FNV-1a 64 of its bytes: the fingerprint a study records, so that a
+// resume or merge with other data is refused.
+struct InputFile {
+    std::string path;
+    std::uint64_t fnv1a64 = 0;
+    friend bool operator==(const InputFile&, const InputFile&) = default;
+};
 
 class Problem {
 public:
@@ -36,6 +49,10 @@ public:
     // The known global minimum value f*, if there is one.
     std::optional<double> optimum() const noexcept { return optimum_; }
 
+    // The files the values depend on, in the order they were read (none for
+    // a closed-form function).
+    const std::vector<InputFile>& inputs() const noexcept { return inputs_; }
+
     // f(x) for one point, x.size() == dim().
     virtual double evaluate(std::span<const double> x) const = 0;
 
@@ -44,18 +61,22 @@ public:
 
 protected:
     // Throws std::invalid_argument if the bounds are empty, of different
-    // sizes, not finite, or lower > upper anywhere.
+    // sizes, not finite, lower > upper anywhere, or so wide that upper -
+    // lower overflows (a uniform sample of the box would be infinite).
     Problem(std::string name, std::vector<double> lower, std::vector<double> upper,
             std::optional<double> optimum);
 
     Problem(const Problem&) = default;
     Problem& operator=(const Problem&) = default;
 
+    void set_inputs(std::vector<InputFile> files) { inputs_ = std::move(files); }
+
 private:
     std::string name_;
     std::vector<double> lower_;
     std::vector<double> upper_;
     std::optional<double> optimum_;
+    std::vector<InputFile> inputs_;
 };
 
 }  // namespace mh

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include "cec2022/cec2022.hpp"
+#include "optimizers/rng.hpp"
 #include "experiments/io/point_io.hpp"
 #include "experiments/suites/problems.hpp"
 #include "tests/support/cec2022_test_data.hpp"
@@ -118,9 +119,10 @@ TEST(Cec2022Errors, ShortFiles) {
     d.write("shift_data_2.txt", "1 2 3 4 5\n");
     auto msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(2, 10, d.path()); });
     EXPECT_CONTAINS(msg, d.file("shift_data_2.txt"));
-    EXPECT_CONTAINS(msg, "5 numbers, expected at least 10");
-    // D = 2 needs only two numbers of that file.
-    EXPECT_NO_THROW(mh::cec2022::make_problem(2, 2, d.path()));
+    EXPECT_CONTAINS(msg, "5 numbers on 1 line, expected exactly 1 line of 100 numbers");
+    // Every dimension reads the whole official file, which has one size.
+    msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(2, 2, d.path()); });
+    EXPECT_CONTAINS(msg, "5 numbers on 1 line, expected exactly 1 line of 100 numbers");
 
     // A rotation matrix one number short.
     std::string m = read_file(d.path() / "M_5_D10.txt");
@@ -128,21 +130,29 @@ TEST(Cec2022Errors, ShortFiles) {
     d.write("M_5_D10.txt", m);
     msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(5, 10, d.path()); });
     EXPECT_CONTAINS(msg, d.file("M_5_D10.txt"));
-    EXPECT_CONTAINS(msg, "99 numbers, expected at least 100");
+    EXPECT_CONTAINS(msg, "99 numbers on 10 lines, expected exactly 10 lines of 10 numbers");
 
-    // A composition needs one shift vector a line, as many as it has components.
+    // A composition has ten shift vectors, one a line.
     d.write("shift_data_9.txt", read_file(d.path() / "shift_data_1.txt"));  // a single line
     msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(9, 10, d.path()); });
     EXPECT_CONTAINS(msg, d.file("shift_data_9.txt"));
-    EXPECT_CONTAINS(msg, "expected at least 5 lines");
+    EXPECT_CONTAINS(msg, "100 numbers on 1 line, expected exactly 10 lines of 100 numbers");
 
-    // A line of a composition shift file too short for the dimension.
-    d.write("shift_data_10.txt", "1 2 3 4 5 6 7 8 9 10\n1 2 3\n1 2 3 4 5 6 7 8 9 10\n");
-    msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(10, 10, d.path()); });
-    EXPECT_CONTAINS(msg, "line 2: 3 numbers, expected at least 10");
-    EXPECT_NO_THROW(mh::cec2022::make_problem(10, 2, d.path()));
+    // One line of a composition shift file too short: the line is named.
+    std::istringstream rows(read_file(d.path() / "shift_data_10.txt"));
+    std::vector<std::string> row;
+    for (std::string l; std::getline(rows, l);) row.push_back(l);
+    ASSERT_EQ(row.size(), 10u);
+    row[1] = row[1].substr(0, row[1].find_last_not_of(" \t\r"));  // ... drop the last number of line 2
+    row[1] = row[1].substr(0, row[1].find_last_of(" \t"));
+    row[2] += " 1";                                                  // ... and add one to line 3
+    std::string shifts;
+    for (const auto& l : row) shifts += l + "\n";
+    d.write("shift_data_10.txt", shifts);
+    msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(10, 2, d.path()); });
+    EXPECT_CONTAINS(msg, "line 2: 99 numbers, expected exactly 10 lines of 100 numbers");
 
-    // The composition matrices: F12 needs six, here are five.
+    // The composition matrices: ten (eight at D = 2) in every official file.
     const std::string m12 = read_file(d.path() / "M_12_D2.txt");
     std::istringstream lines(m12);
     std::string line, five;
@@ -150,7 +160,58 @@ TEST(Cec2022Errors, ShortFiles) {
     d.write("M_12_D2.txt", five);
     msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(12, 2, d.path()); });
     EXPECT_CONTAINS(msg, d.file("M_12_D2.txt"));
-    EXPECT_CONTAINS(msg, "20 numbers, expected at least 24");
+    EXPECT_CONTAINS(msg, "20 numbers on 10 lines, expected exactly 16 lines of 2 numbers");
+}
+
+// Issue 15: a file larger than needed was accepted (its first numbers used):
+// a D = 20 matrix copied over the D = 10 one gave a wrong F1 without an error.
+TEST(Cec2022Errors, FilesLargerThanTheOfficialSize) {
+    DataCopy d;
+    fs::copy_file(d.path() / "M_1_D20.txt", d.path() / "M_1_D10.txt", fs::copy_options::overwrite_existing);
+    auto msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(1, 10, d.path()); });
+    EXPECT_CONTAINS(msg, d.file("M_1_D10.txt"));
+    EXPECT_CONTAINS(msg, "400 numbers on 20 lines, expected exactly 10 lines of 10 numbers");
+    // One number too many at the end of a shuffle, and an extra line of a shift file.
+    d.write("shuffle_data_6_D10.txt", read_file(d.path() / "shuffle_data_6_D20.txt"));
+    msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(6, 10, d.path()); });
+    EXPECT_CONTAINS(msg, "20 numbers on 1 line, expected exactly 1 line of 10 numbers");
+    d.write("shift_data_4.txt", read_file(d.path() / "shift_data_4.txt") + read_file(d.path() / "shift_data_4.txt"));
+    msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(4, 2, d.path()); });
+    EXPECT_CONTAINS(msg, "200 numbers on 2 lines, expected exactly 1 line of 100 numbers");
+    // Blank lines at the end are no data.
+    d.write("shift_data_5.txt", read_file(d.path() / "shift_data_5.txt") + "\n \n");
+    EXPECT_NO_THROW(mh::cec2022::make_problem(5, 10, d.path()));
+}
+
+// The files a function was built from, with the hashes of their bytes: what a
+// study records to refuse a resume with other data (Problem::inputs()).
+TEST(Cec2022Errors, InputsNameTheFilesAndHashTheirBytes) {
+    DataCopy d;
+    const auto f9 = mh::cec2022::make_problem(9, 10, d.path());
+    ASSERT_EQ(f9->inputs().size(), 2u);
+    EXPECT_EQ(f9->inputs()[0].path, d.file("shift_data_9.txt"));
+    EXPECT_EQ(f9->inputs()[1].path, d.file("M_9_D10.txt"));
+    EXPECT_EQ(f9->inputs()[0].fnv1a64, mh::fnv1a64(read_file(d.path() / "shift_data_9.txt")));
+    EXPECT_EQ(mh::cec2022::make_problem(3, 2, d.path())->inputs().size(), 1u);  // F3 reads no matrix
+    EXPECT_EQ(mh::cec2022::make_problem(7, 20, d.path())->inputs().size(), 3u);  // shift, matrix, shuffle
+    // Another copy of the same bytes: the same hashes; one changed digit: another.
+    const auto before = mh::cec2022::make_problem(2, 10, d.path())->inputs();
+    std::string text = read_file(d.path() / "shift_data_2.txt");
+    const auto digit = text.find_first_of("123456789");
+    text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+    d.write("shift_data_2.txt", text);
+    const auto after = mh::cec2022::make_problem(2, 10, d.path())->inputs();
+    EXPECT_EQ(before[1], after[1]);
+    EXPECT_NE(before[0].fnv1a64, after[0].fnv1a64);
+}
+
+// A binary token is shown escaped, not echoed raw.
+TEST(Cec2022Errors, BinaryBytesAreEscapedInMessages) {
+    DataCopy d;
+    d.write("shuffle_data_8_D10.txt", std::string("1 2 \x1b[31m\n\x00\xff 4\n", 15));
+    const auto msg = message_of<std::runtime_error>([&] { mh::cec2022::make_problem(8, 10, d.path()); });
+    EXPECT_CONTAINS(msg, "line 1: '\\x1b[31m' is not a finite number");
+    for (char c : msg) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << "raw control byte in: " << msg;
 }
 
 TEST(Cec2022Errors, NonNumericText) {
@@ -206,6 +267,11 @@ TEST(Cec2022Errors, BadBounds) {
     const auto msg = message_of<std::invalid_argument>(
         [] { mh::cec2022::make_problem(1, 10, mh::test::cec2022_data_dir(), std::pair{5.0, -5.0}); });
     EXPECT_CONTAINS(msg, "bad bounds");
+    // Issue 15: a box so wide that upper - lower overflows (uniform samples would be infinite).
+    const auto wide = message_of<std::invalid_argument>(
+        [] { mh::cec2022::make_problem(1, 10, mh::test::cec2022_data_dir(), std::pair{-1e308, 1e308}); });
+    EXPECT_CONTAINS(wide, "wider than a double holds");
+    EXPECT_NO_THROW(mh::cec2022::make_problem(1, 10, mh::test::cec2022_data_dir(), std::pair{-8e307, 8e307}));
 }
 
 // ---- reading points (mhbench eval) ----
