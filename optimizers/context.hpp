@@ -36,9 +36,12 @@
 // segment.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -68,6 +71,20 @@ struct TracePoint {
 // log-spaced counts round(10^(k/5)), k = 0, 1, ..., all <= max_fes, sorted and
 // unique; max_fes itself is always included.
 std::vector<long long> default_checkpoints(long long max_fes);
+
+// Whether `error` is the error of a run whose best value is `best`: best -
+// optimum (the best itself where the optimum is unknown), as best_error()
+// computes it, to the rounding of that subtraction (a report's error may have
+// been computed from a best value stored with more digits); never negative
+// where the optimum is known. What readers of run logs and reports check.
+inline bool is_error_of(double error, double best, std::optional<double> optimum) {
+    const double want = optimum ? best - *optimum : best;
+    if (std::isnan(want) || std::isnan(error)) return std::isnan(want) && std::isnan(error);
+    if (optimum && error < 0) return false;
+    if (error == want) return true;
+    const double scale = std::max(std::fabs(best), optimum ? std::fabs(*optimum) : 0.0);
+    return std::fabs(error - want) <= 2 * std::numeric_limits<double>::epsilon() * scale;
+}
 
 class EvalContext {
 public:
