@@ -10,8 +10,8 @@
 
 namespace mh {
 
-// `text` with control characters written as \n, \t, \r, \0 or \xNN, bytes
-// that are not valid UTF-8 as \xNN, and backslashes as they are; valid
+// `text` with control characters (C0, DEL and the C1 range U+0080-U+009F)
+// written as \n, \t, \r, \0 or \xNN, bytes that are not valid UTF-8 as \xNN, and backslashes as they are; valid
 // UTF-8 (e.g. a label in Greek) is kept. Cut to about `max_chars`
 // characters with "..." and the length, so a huge token stays a short message.
 inline std::string printable(std::string_view text, std::size_t max_chars = 120) {
@@ -36,6 +36,7 @@ inline std::string printable(std::string_view text, std::size_t max_chars = 120)
             const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
             bool ok = n > 0 && i + n <= text.size();
             for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+            if (ok && n == 2 && c == 0xc2 && static_cast<unsigned char>(text[i + 1]) < 0xa0) ok = false;  // C1 controls (CSI...)
             if (ok && n == 3) {
                 const auto c1 = static_cast<unsigned char>(text[i + 1]);
                 ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);
