@@ -206,7 +206,7 @@ TEST(Study, ErrorsNameFileLineAndField) {
     expect_error(parse(R"({"algorithms": ["Nope"], "problems": [], "runs": 1})"),
                  {"bad.json:1:", "algorithms[0].name", "unknown algorithm 'Nope'", "RandomSearch", "TestHill"});
     // bad JSON: nlohmann's line and column
-    expect_error(parse("{\n  \"runs\": 3,\n  \"max_fes\": ,\n}"), {"bad.json", "invalid JSON", "line 3"});
+    expect_error(parse("{\n  \"runs\": 3,\n  \"max_fes\": ,\n}"), {"bad.json:3:", "malformed JSON"});
     const std::string head =
         R"({"algorithms": ["RandomSearch"], "runs": 2, "max_fes": 100, "population": 5, "seed": 1, )";
     expect_error(parse(head + R"("problems": [{"suite": "nosuch", "functions": ["F1"], "dims": [2]}]})"),

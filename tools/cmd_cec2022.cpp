@@ -16,8 +16,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/point_io.hpp"
 #include "experiments/suites/problems.hpp"
+#include "optimizers/printable.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {
@@ -30,23 +32,37 @@ struct EvalArgs {
     std::string input = "-";
 };
 
+// Streaming: points are read, evaluated and printed in batches of at most
+// 1024 (fewer when no more input is waiting), so an endless input prints as
+// it goes in bounded memory.
 void run_eval(const EvalArgs& a) {
     ProblemOptions opt;
     if (!a.data_dir.empty()) opt.data_dir = a.data_dir;
     const auto problem = make_problem(a.problem, a.dim, opt);
-    std::vector<double> xs;
-    if (a.input == "-") {
-        xs = read_points(std::cin, "<stdin>", a.dim);
+    std::ifstream file;
+    if (a.input != "-") {
+        std::error_code ec;
+        if (std::filesystem::is_directory(a.input, ec))
+            throw std::runtime_error(fmt::format("{}: is a directory, not a points file", a.input));
+        file.open(a.input, std::ios::binary);
+        if (!file) throw std::runtime_error(fmt::format("{}: cannot open the points file", a.input));
     } else {
-        std::ifstream in(a.input);
-        if (!in) throw std::runtime_error(fmt::format("{}: cannot open the points file", a.input));
-        xs = read_points(in, a.input, a.dim);
+        std::ios::sync_with_stdio(false);  // a buffered std::cin, whose in_avail() says what is waiting
     }
-    std::vector<double> f(xs.size() / static_cast<std::size_t>(a.dim));
-    problem->evaluate_batch(xs, f);
+    PointReader reader(a.input == "-" ? std::cin : file, a.input == "-" ? "<stdin>" : a.input, a.dim);
+    std::vector<double> xs, f;
     std::string out;
-    for (double v : f) out += fmt::format("{:.17g}\n", v);
-    std::fwrite(out.data(), 1, out.size(), stdout);
+    for (;;) {
+        xs.clear();
+        const std::size_t n = reader.read(xs, 1024);
+        if (n == 0) break;
+        f.resize(n);
+        problem->evaluate_batch(xs, f);
+        out.clear();
+        for (double v : f) out += fmt::format("{:.17g}\n", v);
+        if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
+            return;  // the reader went away (e.g. `| head`): stop quietly
+    }
 }
 
 struct CheckArgs {
@@ -68,14 +84,7 @@ void run_check(const CheckArgs& a) {
                 "$MHBENCH_SHARED/cec2022/reference_values.json)");
         ref = std::filesystem::path(shared) / "cec2022" / "reference_values.json";
     }
-    std::ifstream in(ref);
-    if (!in) throw std::runtime_error(fmt::format("{}: cannot open the reference file", ref.string()));
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(fmt::format("{}: not valid JSON: {}", ref.string(), e.what()));
-    }
+    const nlohmann::json j = analysis::load_json_file(ref);
     if (!j.is_object() || !j.contains("cases") || !j["cases"].is_array())
         throw std::runtime_error(fmt::format("{}: expected an object with an array \"cases\"", ref.string()));
     ProblemOptions opt;
@@ -107,7 +116,13 @@ void run_check(const CheckArgs& a) {
         if (static_cast<int>(x.size()) != dim)
             throw bad(fmt::format("\"x\" has {} coordinates, \"dimension\" is {}", x.size(), dim));
         auto& p = problems[{fn, dim}];
-        if (!p) p = make_problem(fmt::format("cec2022:F{}", fn), dim, opt);
+        if (!p) {
+            try {
+                p = make_problem(fmt::format("cec2022:F{}", fn), dim, opt);
+            } catch (const std::invalid_argument& e) {
+                throw bad(e.what());
+            }
+        }
         const double want = c["f"].get<double>();
         const double got = p->evaluate(x);
         const double rel = std::fabs(got - want) / std::fabs(want);
@@ -117,7 +132,7 @@ void run_check(const CheckArgs& a) {
             worst = rel;
             worst_at = fmt::format("case {} (F{}, D = {}{}): {:.17g}, reference {:.17g}", i + 1, fn, dim,
                                    c.contains("kind") && c["kind"].is_string()
-                                       ? ", " + c["kind"].get<std::string>()
+                                       ? ", " + printable(c["kind"].get<std::string>())
                                        : std::string(),
                                    got, want);
         }
@@ -131,7 +146,7 @@ void setup(CLI::App& app) {
     auto eval_args = std::make_shared<EvalArgs>();
     auto* eval = app.add_subcommand("eval", "Evaluate points (one a line, from FILE or stdin) on a problem");
     eval->add_option("--problem", eval_args->problem, "SUITE:FUNCTION, e.g. cec2022:F6")->required();
-    eval->add_option("--dim", eval_args->dim, "Dimension")->required();
+    eval->add_option("--dim", eval_args->dim, "Dimension")->required()->check(in_range(1, kMaxEvalDim));
     eval->add_option("--data-dir", eval_args->data_dir, "Suite data directory (CEC2022: the official input_data)");
     eval->add_option("input", eval_args->input, "Points file, '-' for standard input (default)");
     eval->callback([eval_args] { run_eval(*eval_args); });
@@ -142,7 +157,8 @@ void setup(CLI::App& app) {
     check->add_option("--reference", check_args->reference,
                       "Reference file (reference_values.json format); default $MHBENCH_SHARED/cec2022/reference_values.json");
     check->add_option("--data-dir", check_args->data_dir, "CEC2022 data directory");
-    check->add_option("--tolerance", check_args->tolerance, "Largest accepted relative error (default 1e-10)");
+    check->add_option("--tolerance", check_args->tolerance, "Largest accepted relative error (default 1e-10)")
+        ->check(in_range(0, 1));
     check->callback([check_args] { run_check(*check_args); });
 }
 

@@ -1,12 +1,15 @@
 // `mhbench report DIR` (tables, statistics, figures) and
 // `mhbench compare-published DIR --table FILE` (our results against a published table).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "experiments/io/output_files.hpp"
 #include "experiments/analysis/published.hpp"
 #include "experiments/analysis/report_outputs.hpp"
 #include "tools/command.hpp"
@@ -41,7 +44,7 @@ void setup(CLI::App& app) {
     report->add_flag("--no-figures", ra->no_figures, "Write no figures");
     report->add_flag("--no-comparisons", ra->no_comparisons, "Skip the study's published comparisons");
     report->add_flag("--transpose", ra->transpose, "Problems as rows (default: algorithms as rows, as in the paper)");
-    report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(in_range(0, 1));
     report->add_flag("--html", ra->html, "Write DIR/report.html, one self-contained page (the default; see --no-html)");
     report->add_flag("--no-html", ra->no_html, "Write no report.html");
     report->add_option("--digits", ra->digits,
@@ -81,9 +84,11 @@ void setup(CLI::App& app) {
     CLI::App* compare = app.add_subcommand("compare-published", "Compare a study's means and standard deviations with a published table (Welch's t-test)");
     compare->add_option("dir", ca->dir, "The study directory (holding report.json)")->required();
     compare->add_option("--table", ca->table, "Published table (JSON: functions, mean, std, runs; optional bias, dimension)")->required();
-    compare->add_option("--alpha", ca->alpha, "Significance level: p < alpha is 'inconsistent'")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    compare->add_option("--alpha", ca->alpha, "Significance level: p < alpha is 'inconsistent'")->capture_default_str()->check(in_range(0, 1));
     compare->add_option("--map", ca->map, "Label mapping ours=theirs,... (default: exact label match)");
     compare->callback([ca] {
+        std::optional<analysis::DirectoryLock> lock;  // it writes into the study directory
+        if (std::filesystem::is_directory(ca->dir)) lock.emplace(ca->dir);
         const analysis::ComparisonOutputs out = analysis::write_comparison(ca->dir, ca->table, ca->map, ca->alpha);
         fmt::print("{}", out.markdown);
         fmt::print(stderr, "mhbench: wrote {} and {}\n", out.markdown_file.string(), out.json_file.string());

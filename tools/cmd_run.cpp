@@ -112,7 +112,7 @@ void setup(CLI::App& app) {
                                           "also its report, tables, statistics, figures and published comparisons");
     run->add_option("study", r.study_file, "Study file (see docs/studies.md); omit to use flags, or --out's study.json");
     run->add_option("--out", r.out, "Output directory: study.json, runs.jsonl, report.json, tables/, figures/, ... (required unless --dry-run)");
-    run->add_option("--threads", r.threads, "Parallel runs (default: OpenMP's, e.g. OMP_NUM_THREADS)")->check(CLI::NonNegativeNumber);
+    run->add_option("--threads", r.threads, "Parallel runs (default: OpenMP's, e.g. OMP_NUM_THREADS; at most the runs to do)")->check(in_range(0, 1000000));
     run->add_option("--shard", r.shard, "Run only shard K of N (K/N, 0 <= K < N): task k goes to shard k mod N");
     run->add_option("--only", r.only, "Only tasks whose \"algorithm/problem/dim\" matches: substrings or globs, comma-separated");
     run->add_flag("--force", r.force, "Run into a directory that holds another study (its run log is set aside)");

@@ -36,7 +36,7 @@ void setup(CLI::App& app) {
     auto* run = uav->add_subcommand("run", "Run or resume a UAV study (kind uav-scenario or uav-pursuit): flights, outputs, figures");
     run->add_option("study", a.file, "Study file (JSON)")->required();
     run->add_option("--out", a.out, "Output directory (run log flights.jsonl and the outputs)")->required();
-    run->add_option("--threads", a.threads, "Parallel flights (default: OpenMP's)")->check(CLI::NonNegativeNumber);
+    run->add_option("--threads", a.threads, "Parallel flights (default: OpenMP's; at most the flights to fly)")->check(in_range(0, 1000000));
     run->add_option("--paper-tables", a.paper_tables, "The paper's Tables 8-9 (JSON) for the comparison");
     run->add_option("--trajectories", a.trajectories,
                     "Override the study's trajectories: all, none or comma-separated algorithm labels");
@@ -58,7 +58,7 @@ void setup(CLI::App& app) {
     fig->add_option("--out", f.out, "Figure directory (default: DIR/figures)");
     fig->add_option("--gnuplot", f.gnuplot, "gnuplot program (name in PATH or path)");
     fig->add_option("--terrain-step", f.terrain_step, "Heat-map cell size in m (default 4 for Scenario 1, 5 for Scenario 2)")
-        ->check(CLI::PositiveNumber);
+        ->check(in_range(1, 1000));
     fig->add_flag("--no-gnuplot", f.no_gnuplot, "Write the .dat and .gp files only");
     fig->callback([] {
         const std::string out = f.out.empty() ? f.dir + "/figures" : f.out;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 namespace mh::cli {
 
@@ -26,6 +27,21 @@ inline CLI::App* subcommand(CLI::App& app, const std::string& name, const std::s
     } catch (const CLI::OptionNotFound&) {
         return app.add_subcommand(name, description);
     }
+}
+
+// A check for a number option with a readable range in its message
+// ("--threads: -1 is not in 0 to 1000000"), unlike CLI11's own checks, which
+// print 1.8e308 with all its 309 digits. NaN fails every range.
+inline CLI::Validator in_range(double lo, double hi) {
+    const std::string range = fmt::format("{} to {}", lo, hi);
+    return CLI::Validator(
+        [lo, hi, range](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v)) return fmt::format("'{}' is not a number", text);
+            if (!(v >= lo && v <= hi)) return fmt::format("{} is not in {}", text, range);
+            return {};
+        },
+        range);
 }
 
 // Thrown to end the program with a given exit code after output was printed

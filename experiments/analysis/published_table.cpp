@@ -39,7 +39,7 @@ std::map<std::string, std::vector<double>> per_algorithm(const JsonField& field,
 
 PublishedTable parse_published_table(const nlohmann::json& j, const std::string& source) {
     const JsonField top(j, source, "");
-    top.object();
+    top.only_fields({"description", "suite", "dimension", "max_fes", "population", "runs", "functions", "bias", "mean", "std"});
     PublishedTable t;
     t.source = source;
     if (top.has("description")) t.description = top["description"].string();

@@ -4,6 +4,7 @@
 #include "experiments/analysis/html_report.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -32,8 +33,15 @@ std::vector<std::string> parse_formats(const std::string& list) {
 }
 
 ReportOutputs write_report_outputs(const std::filesystem::path& dir, const ReportOptions& options) {
-    const Report report = read_report(dir);
     const std::filesystem::path root = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
+    // No `mhbench run` or other report may be writing there meanwhile; then
+    // what killed processes left behind is stale.
+    std::optional<DirectoryLock> lock;
+    if (std::filesystem::is_directory(root)) {
+        lock.emplace(root);
+        remove_stale_temporaries(root);
+    }
+    const Report report = read_report(dir);
     const StudyStatistics st = compute_statistics(report, choose_baseline(report, options.baseline), options.alpha);
     ReportOutputs out;
     const auto has = [&](const char* f) {

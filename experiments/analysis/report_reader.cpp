@@ -2,6 +2,7 @@
 #include "experiments/analysis/report_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/io/json_input.hpp"
+#include "optimizers/context.hpp"
 
 namespace mh::analysis {
 namespace {
@@ -53,6 +55,42 @@ ResultSummary read_summary(const JsonField& s) {
     return out;
 }
 
+// What a reader can check of a result's runs (a report edited by hand, or cut):
+// error = best value - optimum (the best value where the optimum is unknown),
+// not negative where the optimum is known, run indices unique.
+void check_runs(const JsonField& runs, const ResultRecord& out) {
+    std::set<int> seen;
+    for (std::size_t i = 0; i < out.runs.size(); ++i) {
+        const RunRecord& rec = out.runs[i];
+        if (out.optimum && rec.error < 0)
+            runs[i]["error"].fail(fmt::format("{} is negative: the best value {} lies below the optimum {}", rec.error,
+                                              rec.best_value, *out.optimum));
+        if (!is_error_of(rec.error, rec.best_value, out.optimum))
+            runs[i]["error"].fail(out.optimum ? fmt::format("{} is not best_value - optimum = {} - {} = {}", rec.error,
+                                                            rec.best_value, *out.optimum, rec.best_value - *out.optimum)
+                                              : fmt::format("{} is not best_value {} (the problem has no known optimum)",
+                                                            rec.error, rec.best_value));
+        if (!seen.insert(rec.run).second) runs[i]["run"].fail(fmt::format("run {} is given twice", rec.run));
+    }
+}
+
+// The summary must describe the runs it sits next to.
+void check_summary(const JsonField& s, const ResultRecord& out) {
+    const auto errors = out.errors();
+    if (out.summary.n != errors.size())
+        s["n"].fail(fmt::format("{} runs, but the result has {} (a summary of other runs)", out.summary.n, errors.size()));
+    double sum = 0;
+    for (double e : errors) sum += e;
+    const double mean = sum / static_cast<double>(errors.size());
+    if (!(std::fabs(out.summary.mean - mean) <= 1e-9 * std::max(std::fabs(mean), 1e-300)))
+        s["mean"].fail(fmt::format("{} is not the mean of the runs' errors ({})", out.summary.mean, mean));
+    const auto [lo, hi] = std::minmax_element(errors.begin(), errors.end());
+    if (s.has("min") && out.summary.min != *lo)
+        s["min"].fail(fmt::format("{} is not the smallest of the runs' errors ({})", out.summary.min, *lo));
+    if (s.has("max") && out.summary.max != *hi)
+        s["max"].fail(fmt::format("{} is not the largest of the runs' errors ({})", out.summary.max, *hi));
+}
+
 ResultRecord read_result(const JsonField& r) {
     ResultRecord out;
     out.algorithm = r["algorithm"].string();
@@ -79,7 +117,9 @@ ResultRecord read_result(const JsonField& r) {
         out.runs.push_back(rec);
     }
     if (out.runs.empty()) runs.fail("no runs");
+    check_runs(runs, out);
     out.summary = read_summary(r["summary"]);
+    check_summary(r["summary"], out);
     out.convergence = read_convergence(r);
     if (r.has("box")) {
         const JsonField box = r["box"];
@@ -165,6 +205,7 @@ Report parse_report(const nlohmann::json& j, const std::string& source) {
     }
 
     const JsonField results = top["results"];
+    if (results.size() == 0) results.fail("no results (a report holds at least one)");
     for (std::size_t i = 0; i < results.size(); ++i) {
         ResultRecord r = read_result(results[i]);
         const auto in = [](const std::vector<std::string>& v, const std::string& s) {

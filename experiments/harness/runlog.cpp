@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/json_numbers.hpp"
 #include "experiments/study/seeding.hpp"
 
@@ -120,6 +121,13 @@ RunRecord record_from_json(const nlohmann::json& j) {
             q.fe_term = t.is_string() ? 0 : t.get<long long>();
             r.protocol = q;
         }
+        // What a record must satisfy (a hand-edited log is refused, not resumed)
+        if (r.optimum && r.error < 0)
+            throw std::invalid_argument(fmt::format("bad run record {}: error {} is negative (the best value {} lies "
+                                                    "below the optimum {})", r.key(), r.error, r.best_value, *r.optimum));
+        if (!is_error_of(r.error, r.best_value, r.optimum))
+            throw std::invalid_argument(fmt::format("bad run record {}: error {} is not best_value - optimum = {}",
+                                                    r.key(), r.error, r.optimum ? r.best_value - *r.optimum : r.best_value));
         return r;
     } catch (const json::exception& e) {
         throw std::invalid_argument(fmt::format("bad run record: {}", e.what()));
@@ -145,13 +153,19 @@ RunLogContents read_run_log(const std::filesystem::path& file) {
             break;
         }
         if (!s.empty()) {
+            json j;
             try {
-                c.records.push_back(record_from_json(json::parse(s)));
-            } catch (const std::exception& e) {
+                j = analysis::parse_json(s, fmt::format("{}:{}", file.string(), line));
+            } catch (const std::exception&) {
                 if (last) {  // a torn write followed by a newline from nowhere is still the tail
                     c.torn_tail = true;
                     break;
                 }
+                throw;
+            }
+            try {
+                c.records.push_back(record_from_json(j));  // a whole line with a bad record is no torn write
+            } catch (const std::exception& e) {
                 throw std::runtime_error(fmt::format("{}:{}: {}", file.string(), line, e.what()));
             }
         }

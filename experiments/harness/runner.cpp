@@ -22,9 +22,13 @@
 #include <fmt/ranges.h>
 
 #include "experiments/harness/competition_export.hpp"
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
+#include "experiments/analysis/report_reader.hpp"
 #include "experiments/study/growth.hpp"
+#include "experiments/study/seeding.hpp"
 #include "optimizers/optimizer.hpp"
+#include "optimizers/printable.hpp"
 
 namespace mh {
 
@@ -33,44 +37,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// An exclusive lock on DIR/.lock for the lifetime of the object, so two
-// processes never append to one run log at once.
-class DirLock {
-public:
-    explicit DirLock(const fs::path& dir) {
-        const auto file = dir / ".lock";
-        fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", file.string(), std::strerror(errno)));
-        if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-            ::close(fd_);
-            throw std::runtime_error(fmt::format("{} is in use by another mhbench process (give each shard its own "
-                                                 "--out directory)", dir.string()));
-        }
-    }
-    ~DirLock() { ::close(fd_); }
-    DirLock(const DirLock&) = delete;
-    DirLock& operator=(const DirLock&) = delete;
-
-private:
-    int fd_ = -1;
-};
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-json read_json_file(const fs::path& file) {
-    try {
-        return json::parse(read_text(file));
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
-    }
-}
 
 std::string clock_text(double seconds) {
     const auto s = static_cast<long long>(seconds + 0.5);
@@ -83,6 +49,89 @@ std::string list_some(const std::vector<std::string>& v, std::size_t max = 10) {
 }
 
 void default_message(const std::string& m) { std::fprintf(stderr, "mhbench: %s\n", m.c_str()); }
+
+// The data files each (problem, dimension) of the study reads, with the
+// hashes of their bytes (Problem::inputs()): kept in DIR/study.json as
+// "inputs", so that a resume or merge with other data is refused.
+json study_inputs(const Study& study, const ProblemOptions& options) {
+    json out = json::array();
+    for (const auto& p : study.problems)
+        for (int d : p.dims) {
+            const auto problem = make_problem(p.id, d, problem_options(p, options));
+            if (problem->inputs().empty()) continue;
+            json files = json::array();
+            for (const auto& f : problem->inputs())
+                files.push_back({{"path", f.path}, {"fnv1a64", seed_to_hex(f.fnv1a64)}});
+            out.push_back({{"problem", p.id}, {"dim", d}, {"files", files}});
+        }
+    return out;
+}
+
+// How the inputs `then` (recorded in `where`) and `now` differ, one line per
+// (problem, dimension); empty when they read the same bytes (paths may differ).
+std::vector<std::string> input_differences(const json& then, const json& now) {
+    std::map<std::string, const json*> old;
+    for (const auto& e : then) old[fmt::format("{} at D = {}", e.value("problem", ""), e.value("dim", 0))] = &e;
+    std::vector<std::string> out;
+    for (const auto& e : now) {
+        const std::string key = fmt::format("{} at D = {}", e.value("problem", ""), e.value("dim", 0));
+        const auto it = old.find(key);
+        if (it == old.end()) continue;  // not recorded (an older study.json)
+        const json& a = (*it->second)["files"];
+        const json& b = e["files"];
+        for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+            const auto text = [](const json& files, std::size_t k) {
+                return k < files.size() ? fmt::format("{} (fnv1a64 {})", files[k].value("path", "?"),
+                                                      files[k].value("fnv1a64", "?"))
+                                        : std::string("no file");
+            };
+            if (k >= a.size() || k >= b.size() || a[k].value("fnv1a64", "") != b[k].value("fnv1a64", "")) {
+                out.push_back(fmt::format("{}: {} and {}", key, text(a, k), text(b, k)));
+                break;
+            }
+        }
+    }
+    return out;
+}
+
+// The inputs `now` and those of `then` whose (problem, dimension) `now` has
+// not: a study that shrinks keeps the record of what its hidden runs read.
+json union_inputs(const json& now, const json& then) {
+    const auto key = [](const json& e) { return fmt::format("{}/{}", e.value("problem", ""), e.value("dim", 0)); };
+    std::map<std::string, bool> seen;
+    json out = json::array();
+    for (const auto& e : now) {
+        seen[key(e)] = true;
+        out.push_back(e);
+    }
+    for (const auto& e : then)
+        if (!seen.contains(key(e))) out.push_back(e);
+    return out;
+}
+
+// DIR/study.json: the normalised study and the inputs it read.
+void write_study_file(const fs::path& file, const Study& study, const json& inputs) {
+    json j = study_to_json(study);
+    if (!inputs.empty()) j["inputs"] = inputs;
+    write_file_atomic(file, j.dump(2) + "\n");
+}
+
+// The "inputs" of DIR/study.json (empty when it has none).
+json recorded_inputs(const fs::path& dir) {
+    const json j = analysis::load_json_file(dir / "study.json");
+    return j.is_object() && j.contains("inputs") ? j["inputs"] : json::array();
+}
+
+// report.json, written only if it reads back: a report `mhbench report`
+// refuses is never written.
+void write_report_file(const fs::path& file, const json& report) {
+    try {
+        (void)analysis::parse_report(report, file.string());
+    } catch (const std::exception& e) {
+        throw std::runtime_error(fmt::format("not writing {}: it would not read back: {}", file.string(), e.what()));
+    }
+    write_file_atomic(file, report.dump(2) + "\n");
+}
 
 }  // namespace
 
@@ -179,15 +228,29 @@ RunRecord run_task(const Study& study, const Task& task, const Problem& problem)
 Study read_study_dir(const fs::path& dir) {
     const auto file = dir / "study.json";
     if (!fs::exists(file)) throw std::runtime_error(fmt::format("{} holds no study.json", dir.string()));
-    return study_from_json(read_json_file(file), file.string());
+    json j = analysis::load_json_file(file);
+    if (j.is_object()) j.erase("inputs");  // written by run_study next to the study
+    return study_from_json(j, file.string());
 }
 
 RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& options) {
     const auto say = options.message ? options.message : std::function<void(const std::string&)>(default_message);
     validate_study(study, options.problem_options);
+    // Everything that can be refused is refused before DIR is touched.
+    const auto selected = select_tasks(study, options.shard, options.only);
+    if (selected.empty() && !options.only.empty())
+        throw std::invalid_argument(fmt::format(
+            "--only '{}' matches none of the {} tasks of study {} (a task is \"algorithm/problem/dim\", e.g. \"{}\"{}); "
+            "nothing was run or written",
+            printable(options.only), expand_tasks(study).size(), study.name,
+            task_group_key(study, expand_tasks(study).front()),
+            options.shard.count > 1 ? fmt::format(", in shard {}/{}", options.shard.index, options.shard.count) : ""));
+    const json inputs = study_inputs(study, options.problem_options);
 
     fs::create_directories(dir);
-    const DirLock lock(dir);
+    const analysis::DirectoryLock lock(dir);
+    if (const auto n = analysis::remove_stale_temporaries(dir); n > 0)
+        say(fmt::format("removed {} temporary files that a killed mhbench left in {}", n, dir.string()));
     const auto study_file = dir / "study.json";
     const auto log_file = dir / "runs.jsonl";
     const auto report_file = dir / "report.json";
@@ -196,17 +259,19 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     // labels, dimensions and runs, never change those (study/growth.hpp).
     json settings = task_settings(study);
     bool write_settings = true;
+    json recorded = json::array();  // the data files its runs read (DIR/study.json's "inputs")
     if (fs::exists(study_file) || fs::exists(log_file)) {
         std::string why;
         if (!fs::exists(study_file)) {
             why = "it has a run log but no study.json";
         } else {
             try {
-                const json done = fs::exists(settings_file) ? read_json_file(settings_file)
+                const json done = fs::exists(settings_file) ? analysis::load_json_file(settings_file)
                                                             : task_settings(read_study_dir(dir));
                 const json grown = union_settings(done, settings, study_file.string(), "study " + study.name);
                 write_settings = grown != done || !fs::exists(settings_file);
                 settings = grown;
+                recorded = recorded_inputs(dir);
             } catch (const std::exception& e) {
                 why = e.what();
             }
@@ -228,12 +293,20 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
             fs::remove(report_file);
             settings = task_settings(study);
             write_settings = true;
+            recorded = json::array();
         }
     }
+    // The same study with other data (another --data-dir, edited files) would mix results.
+    if (const auto diff = input_differences(recorded, inputs); !diff.empty())
+        throw std::runtime_error(fmt::format(
+            "refusing to resume study {} in {}: its runs read other data than this run would ({}: then and now): "
+            "{}; give the data the study was run with (--data-dir), or another --out directory",
+            study.name, dir.string(), study_file.string(), list_some(diff, 3)));
+    const json all_inputs = union_inputs(inputs, recorded);
     if (write_settings) write_file_atomic(settings_file, settings.dump(2) + "\n");
     // The study as given now (a grown or shrunk one, or changed analysis settings).
-    if (!fs::exists(study_file) || study_to_json(read_study_dir(dir)) != study_to_json(study))
-        write_file_atomic(study_file, study_to_json(study).dump(2) + "\n");
+    if (!fs::exists(study_file) || study_to_json(read_study_dir(dir)) != study_to_json(study) || recorded != all_inputs)
+        write_study_file(study_file, study, all_inputs);
 
     // What is done already.
     const auto contents = read_run_log(log_file);
@@ -249,7 +322,6 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     for (const auto& r : contents.records) done[r.key()] = true;
 
     RunSummary summary;
-    const auto selected = select_tasks(study, options.shard, options.only);
     summary.selected = selected.size();
     std::vector<Task> pending;
     for (const auto& t : selected) {
@@ -272,7 +344,10 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     for (const auto& t : pending) task_problem.push_back(problems.at({t.problem, t.dim}).get());
 
     RunLogWriter writer(log_file);
-    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    // No more threads than runs to do (--threads 10000 for 12 runs starts 12).
+    const int threads = static_cast<int>(std::clamp<long long>(options.threads > 0 ? options.threads : omp_get_max_threads(),
+                                                               1, std::max<long long>(static_cast<long long>(pending.size()), 1)));
+    summary.threads = threads;
     const bool show = options.progress && ::isatty(STDERR_FILENO) != 0;
     const auto start = std::chrono::steady_clock::now();
     std::atomic<std::size_t> finished{0};
@@ -317,7 +392,7 @@ RunSummary run_study(const Study& study, const fs::path& dir, const RunOptions& 
     const auto check = check_run_log(study, read_run_log(log_file).records);
     summary.missing = check.missing.size();
     if (check.complete()) {
-        write_file_atomic(report_file, build_report(study, check, collect_environment(threads)).dump(2) + "\n");
+        write_report_file(report_file, build_report(study, check, collect_environment(threads)));
         summary.report_written = true;
         if (!study.protocol.empty())
             competition::export_competition(check.records, competition::setting_of(study), dir / "cec2022_competition");
@@ -347,6 +422,16 @@ MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& 
     } catch (const std::invalid_argument& e) {
         throw std::runtime_error(fmt::format("merge: the folders disagree on a task: {}", e.what()));
     }
+    // Shards or folders run on other data would mix results.
+    json all_inputs = json::array();
+    for (const auto& dir : inputs) {
+        const json these = recorded_inputs(dir);
+        if (const auto diff = input_differences(all_inputs, these); !diff.empty())
+            throw std::runtime_error(fmt::format("merge: {} and the folders before it ran the study on different data "
+                                                 "(their files and its): {}",
+                                                 dir.string(), list_some(diff, 3)));
+        all_inputs = union_inputs(all_inputs, these);
+    }
     std::vector<RunRecord> all;
     for (const auto& dir : inputs) {
         auto contents = read_run_log(dir / "runs.jsonl");
@@ -368,16 +453,16 @@ MergeSummary merge_studies(const std::vector<fs::path>& inputs, const fs::path& 
         throw std::runtime_error(fmt::format("merge: {} of {} runs are missing: {}", check.missing.size(),
                                              expand_tasks(study).size(), list_some(check.missing)));
     fs::create_directories(out);
-    const DirLock lock(out);
+    const analysis::DirectoryLock lock(out);
+    analysis::remove_stale_temporaries(out);
     if (fs::exists(out / "study.json") && study_identity(read_study_dir(out)) != study_identity(study))
         throw std::runtime_error(fmt::format("merge: {} holds another study", out.string()));
     std::string log;
     for (const auto& r : check.records) log += record_to_json(r).dump() + "\n";
-    write_file_atomic(out / "study.json", study_to_json(study).dump(2) + "\n");
+    write_study_file(out / "study.json", study, all_inputs);
     write_file_atomic(out / "tasks.json", task_settings(study).dump(2) + "\n");
     write_file_atomic(out / "runs.jsonl", log);
-    write_file_atomic(out / "report.json",
-                      build_report(study, check, collect_environment(threads_for_environment)).dump(2) + "\n");
+    write_report_file(out / "report.json", build_report(study, check, collect_environment(threads_for_environment)));
     if (!study.protocol.empty())
         competition::export_competition(check.records, competition::setting_of(study), out / "cec2022_competition");
     summary.records = check.records.size();

@@ -52,12 +52,16 @@ struct RunSummary {
     std::size_t ran = 0;
     bool report_written = false;
     std::size_t missing = 0;   // tasks of the whole study not yet in the run log
+    int threads = 0;           // threads used: --threads, at most the runs to do
 };
 
-// `mhbench run`: validates the study, prepares DIR (study.json, refusing a
-// different study unless options.force), runs the selected tasks that are not
-// in the run log yet, and writes DIR/report.json if the run log then holds
-// every task of the study. Throws std::invalid_argument / std::runtime_error.
+// `mhbench run`: validates the study (and refuses an --only that selects
+// nothing) before DIR is touched, prepares DIR (study.json with the data files
+// the study reads, refusing a different study unless options.force and other
+// data always; stale temporary files of killed processes removed), runs the
+// selected tasks that are not in the run log yet, and writes DIR/report.json
+// if the run log then holds every task of the study and the report reads
+// back. Throws std::invalid_argument / std::runtime_error.
 RunSummary run_study(const Study& study, const std::filesystem::path& dir, const RunOptions& options);
 
 // Reads DIR/study.json.

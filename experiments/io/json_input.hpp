@@ -13,82 +13,49 @@
 
 namespace mh::analysis {
 
-// Reads and parses a JSON file. Throws std::runtime_error naming the file when it
-// cannot be read, and the file, line and column when the JSON is malformed.
-nlohmann::json load_json_file(const std::filesystem::path& file);
+// Limits of a JSON input: its size and nesting depth. mhbench's own files
+// nest at most 6 levels; a study file or a published table is a few kB.
+struct JsonLimits {
+    std::size_t max_bytes = std::size_t{1} << 30;  // 1 GiB (reports and run logs of large studies)
+    int max_depth = 64;
+};
+inline constexpr JsonLimits kInputFileLimits{.max_bytes = std::size_t{16} << 20, .max_depth = 64};  // studies, tables
 
-// Line numbers of every value of a (valid) JSON text, keyed by the field path
-// in the notation of the error messages: "problems[0].dims[1]". line(path)
-// falls back to the nearest enclosing field, then to line 1. It refers to
-// the text it was built from, which must outlive it.
+// The line of every value of a JSON text, keyed by the field path in the
+// notation of the error messages: "problems[0].dims[1]". line(path) falls
+// back to the nearest enclosing field, then to line 1.
 class JsonLineMap {
 public:
-    explicit JsonLineMap(const std::string& text) : s_(text) {
-        skip_ws();
-        if (i_ < s_.size()) value("");
-    }
-    int line(const std::string& path) const {
-        for (std::string p = path;;) {
-            if (auto it = lines_.find(p); it != lines_.end()) return it->second;
-            if (p.empty()) return 1;
-            const auto cut = p.find_last_of(".[");
-            p = cut == std::string::npos ? std::string() : p.substr(0, cut);
-        }
-    }
+    JsonLineMap() = default;
+    int line(const std::string& path) const;
 
 private:
-    void skip_ws() {
-        while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\r' || s_[i_] == '\n')) {
-            if (s_[i_] == '\n') ++line_;
-            ++i_;
-        }
-    }
-    std::string string() {  // at '"'; returns the raw contents (escapes kept)
-        const std::size_t start = ++i_;
-        while (i_ < s_.size() && s_[i_] != '"') i_ += s_[i_] == '\\' ? 2 : 1;
-        return s_.substr(start, std::min(i_++, s_.size()) - start);
-    }
-    void value(const std::string& path) {
-        lines_.emplace(path, line_);
-        if (i_ >= s_.size()) return;
-        const char c = s_[i_];
-        if (c == '{') {
-            ++i_;
-            for (;;) {
-                skip_ws();
-                if (i_ >= s_.size() || s_[i_] == '}') break;
-                if (s_[i_] == ',') { ++i_; continue; }
-                const int key_line = line_;
-                const std::string key = string();
-                const std::string child = path.empty() ? key : path + "." + key;
-                skip_ws();
-                if (i_ < s_.size() && s_[i_] == ':') ++i_;
-                skip_ws();
-                lines_.emplace(child, key_line);
-                value(child);
-            }
-            ++i_;
-        } else if (c == '[') {
-            ++i_;
-            for (int k = 0;;) {
-                skip_ws();
-                if (i_ >= s_.size() || s_[i_] == ']') break;
-                if (s_[i_] == ',') { ++i_; continue; }
-                value(path + "[" + std::to_string(k++) + "]");
-            }
-            ++i_;
-        } else if (c == '"') {
-            string();
-        } else {
-            while (i_ < s_.size() && std::string_view(",]} \t\r\n").find(s_[i_]) == std::string_view::npos) ++i_;
-        }
-    }
-
-    const std::string& s_;
-    std::size_t i_ = 0;
-    int line_ = 1;
+    friend nlohmann::json parse_json(const std::string&, const std::string&, const JsonLimits&, JsonLineMap*);
     std::map<std::string, int> lines_;
 };
+
+// The one JSON reader of every input file (studies, study.json, run logs,
+// reports, published tables, reference values, UAV files). Refuses, naming
+// `source`, the line and the column: a text larger than limits.max_bytes,
+// nesting deeper than limits.max_depth, a key given twice in one object
+// (naming both lines: JSON readers differ on which one wins), a number out
+// of the range of a double, and malformed JSON (nlohmann's message). With
+// `lines`, fills the line of every field path. Throws std::runtime_error.
+nlohmann::json parse_json(const std::string& text, const std::string& source, const JsonLimits& limits = {},
+                          JsonLineMap* lines = nullptr);
+
+// The whole of a file as text, refusing a directory, an unreadable file and
+// one over max_bytes (naming the file). Throws std::runtime_error.
+std::string read_input_file(const std::filesystem::path& file, std::size_t max_bytes);
+
+// read_input_file + parse_json.
+nlohmann::json load_json_file(const std::filesystem::path& file, const JsonLimits& limits = {},
+                              JsonLineMap* lines = nullptr);
+
+// The message for a key that is not one of `allowed`: "unknown field 'dimz'
+// (did you mean 'dims'? allowed: suite, functions, ...)". Every reader that
+// refuses unknown fields (study files, UAV studies, published tables) says it so.
+std::string unknown_field_message(const std::string& key, const std::vector<std::string>& allowed);
 
 // A JSON value together with where it came from, for messages.
 class JsonField {
@@ -104,6 +71,8 @@ public:
     std::size_t size() const;                             // array length (throws unless array)
 
     const nlohmann::json& object() const;  // throws unless an object
+    // Throws unless an object whose keys are all in `allowed` (naming the first other key).
+    void only_fields(const std::vector<std::string>& allowed) const;
     double number() const;                 // throws unless a number
     int integer() const;                   // throws unless an integer that fits in int
     std::string string() const;            // throws unless a string

@@ -1,11 +1,15 @@
 // Atomic output files (see output_files.hpp).
 #include "experiments/io/output_files.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
@@ -49,6 +53,40 @@ void rename_into_place(const std::filesystem::path& from, const std::filesystem:
         std::filesystem::remove(from, ignored);
         throw std::runtime_error(fmt::format("{}: cannot rename {} into place: {}", to.string(), from.string(), ec.message()));
     }
+}
+
+DirectoryLock::DirectoryLock(const std::filesystem::path& dir) {
+    const auto file = dir / ".lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", file.string(), std::strerror(errno)));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd_);
+        throw std::runtime_error(fmt::format("{} is in use by another mhbench process (wait for it to finish; give each "
+                                             "shard its own --out directory)", dir.string()));
+    }
+}
+
+DirectoryLock::~DirectoryLock() { ::close(fd_); }
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+    std::size_t removed = 0;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return 0;
+    for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != std::filesystem::end(it);
+         it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const auto mark = name.find(".tmp-");
+        if (name.empty() || name[0] != '.' || mark == std::string::npos || it->is_directory(ec)) continue;
+        const char* digits = name.c_str() + mark + 5;
+        char* end = nullptr;
+        const long pid = std::strtol(digits, &end, 10);
+        if (end == digits || *end != '-' || pid <= 0) continue;
+        if (pid == static_cast<long>(::getpid())) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // that process still runs
+        std::error_code rm;
+        if (std::filesystem::remove(it->path(), rm)) ++removed;
+    }
+    return removed;
 }
 
 }  // namespace mh::analysis

@@ -1,6 +1,6 @@
-// Runs an external program (gnuplot) without a shell: posix_spawn with an
-// argument vector, a working directory, stdin and stdout from/to /dev/null and
-// stderr captured.
+// Runs an external program (gnuplot) without a shell: an argument vector, a
+// working directory, stdin and stdout from/to /dev/null and stderr captured.
+// The program is killed when mhbench dies (PR_SET_PDEATHSIG), however it dies.
 #pragma once
 
 #include <filesystem>

@@ -23,6 +23,7 @@
 #include "experiments/study/seeding.hpp"
 #include "optimizers/context.hpp"
 #include "optimizers/optimizer.hpp"
+#include "optimizers/printable.hpp"
 
 namespace mh {
 namespace {
@@ -33,22 +34,6 @@ std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t");
     if (b == std::string::npos) return "";
     return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
-// Levenshtein distance, for "did you mean" hints.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
 }
 
 class Reader {
@@ -66,13 +51,8 @@ public:
     void only_fields(const json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
         if (!obj.is_object()) fail(path, "expected an object");
         for (const auto& [key, v] : obj.items())
-            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-                std::string hint;
-                for (const auto& a : allowed)
-                    if (edit_distance(key, a) <= 2 && hint.empty()) hint = fmt::format("did you mean '{}'? ", a);
-                fail(child(path, key),
-                     fmt::format("unknown field '{}' ({}allowed: {})", key, hint, fmt::join(allowed, ", ")));
-            }
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+                fail(child(path, key), analysis::unknown_field_message(key, allowed));
     }
     static std::string child(const std::string& path, const std::string& key) {
         return path.empty() ? key : path + "." + key;
@@ -122,6 +102,16 @@ private:
     const analysis::JsonLineMap* lines_;
 };
 
+// A list given with a repeated entry is refused rather than collapsed: the
+// study would not be what its file says.
+template <class T>
+void refuse_repeats(const Reader& r, const std::string& path, const std::vector<T>& v) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+        for (std::size_t m = 0; m < k; ++m)
+            if (v[m] == v[k])
+                r.fail(Reader::index(path, k), fmt::format("{} is given twice (entries {} and {})", v[k], m, k));
+}
+
 std::string substitute(std::string label, const std::string& function) {
     const std::string key = "{function}";
     for (auto pos = label.find(key); pos != std::string::npos; pos = label.find(key, pos + function.size()))
@@ -134,10 +124,18 @@ void check_label(const Reader& r, const std::string& path, const std::string& la
     for (char c : label)
         if (c == '/' || c == ',' || static_cast<unsigned char>(c) < 0x20)
             r.fail(path, fmt::format("label '{}' contains '{}' (labels may not contain '/', ',' or control characters)",
-                                     label, c == '/' || c == ',' ? std::string(1, c) : std::string("\\x..")));
+                                     printable(label), printable(std::string(1, c))));
 }
 
 Study parse(const json& j, const Reader& r, const std::string& default_name) {
+    if (!j.is_object()) r.fail("", "expected an object (docs/studies.md)");
+    if (j.contains("kind"))
+        r.fail("kind", fmt::format("{} is not a kind of study this reader knows (UAV studies: \"uav-scenario\", "
+                                   "\"uav-pursuit\"; a CEC-style study has no \"kind\")", printable(j["kind"].dump())));
+    for (const char* uav : {"scenario", "missions", "uavs_per_mission", "evaluations", "trajectories"})
+        if (j.contains(uav))
+            r.fail(uav, fmt::format("'{}' is a field of UAV studies: a UAV study file needs \"kind\": \"uav-scenario\" "
+                                    "or \"uav-pursuit\" (docs/uav-planner.md)", uav));
     r.only_fields(j, "", {"name", "description", "algorithms", "problems", "runs", "max_fes", "population", "seed",
                           "checkpoints", "record_improvements", "reference", "published", "protocol",
                           "checkpoint_base"});
@@ -196,6 +194,7 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
                 if (!c.is_array() || c.empty()) r.fail(cpath, "expected a non-empty array of evaluation counts");
                 std::vector<long long> v;
                 for (std::size_t k = 0; k < c.size(); ++k) v.push_back(r.integer(c[k], Reader::index(cpath, k), 1, *alg.max_fes));
+                refuse_repeats(r, cpath, v);
                 std::sort(v.begin(), v.end());
                 v.erase(std::unique(v.begin(), v.end()), v.end());
                 alg.checkpoints = std::move(v);
@@ -213,7 +212,7 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         }
         if (alg.label.empty()) alg.label = alg.name;
         if (Registry::instance().find(alg.name) == nullptr)
-            r.fail(Reader::child(path, "name"), fmt::format("unknown algorithm '{}' (registered: {})", alg.name,
+            r.fail(Reader::child(path, "name"), fmt::format("unknown algorithm '{}' (registered: {})", printable(alg.name),
                                                             fmt::join(Registry::instance().names(), ", ")));
         check_label(r, Reader::child(path, "label"), alg.label);
         if (!labels.insert(alg.label).second)
@@ -254,6 +253,9 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
                 all = true;
             } else if (f.is_array() && !f.empty()) {
                 for (std::size_t k = 0; k < f.size(); ++k) functions.push_back(r.text(f[k], Reader::index(fpath, k)));
+                std::vector<std::string> shown;
+                for (const auto& fn : functions) shown.push_back("'" + printable(fn) + "'");
+                refuse_repeats(r, fpath, shown);
             } else {
                 r.fail(fpath, fmt::format("expected \"all\" or a non-empty array of function names, got {}", f.dump()));
             }
@@ -282,8 +284,8 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         } else {
             r.fail(dpath, fmt::format("expected a dimension or a non-empty array of dimensions, got {}", d.dump()));
         }
+        refuse_repeats(r, dpath, dims);
         std::sort(dims.begin(), dims.end());
-        dims.erase(std::unique(dims.begin(), dims.end()), dims.end());
         if (competition) {
             if (suite != "cec2022")
                 r.fail(Reader::child(path, p.contains("id") ? "id" : "suite"),
@@ -362,6 +364,7 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
         if (!c.is_array() || c.empty()) r.fail("checkpoints", "expected a non-empty array of evaluation counts");
         for (std::size_t k = 0; k < c.size(); ++k)
             s.checkpoints.push_back(r.integer(c[k], Reader::index("checkpoints", k), 1, s.max_fes));
+        refuse_repeats(r, "checkpoints", s.checkpoints);
         std::sort(s.checkpoints.begin(), s.checkpoints.end());
         s.checkpoints.erase(std::unique(s.checkpoints.begin(), s.checkpoints.end()), s.checkpoints.end());
     } else {
@@ -426,6 +429,34 @@ Study parse(const json& j, const Reader& r, const std::string& default_name) {
     return s;
 }
 
+// Every run of a problem whose values overflow on its box ends with no value
+// (and a report nothing can read): refuse the box up front. The probes are
+// the box's centre, its two extreme corners and an alternating corner, where
+// polynomial-like functions are largest.
+void check_finite_on_box(const Problem& p) {
+    const auto n = static_cast<std::size_t>(p.dim());
+    std::vector<std::pair<std::string, std::vector<double>>> probes(4, {"", std::vector<double>(n)});
+    probes[0].first = "the centre";
+    probes[1].first = "the lower corner";
+    probes[2].first = "the upper corner";
+    probes[3].first = "the alternating corner (lower, upper, ...)";
+    for (std::size_t j = 0; j < n; ++j) {
+        const double lo = p.lower()[j], hi = p.upper()[j];
+        probes[0].second[j] = lo + 0.5 * (hi - lo);
+        probes[1].second[j] = lo;
+        probes[2].second[j] = hi;
+        probes[3].second[j] = j % 2 == 0 ? lo : hi;
+    }
+    for (const auto& [where, x] : probes) {
+        const double f = p.evaluate(x);
+        if (!std::isfinite(f))
+            throw std::invalid_argument(fmt::format(
+                "the box [{}, {}]{} is too wide: the function's value at {} is {}, beyond a double, so no run "
+                "could give a result (supported: a box on which the function's values are finite)",
+                p.lower()[0], p.upper()[0], n > 1 ? " in every coordinate" : "", where, f));
+    }
+}
+
 }  // namespace
 
 std::map<std::string, std::string> parse_label_map(const std::string& text) {
@@ -449,24 +480,25 @@ std::map<std::string, std::string> parse_label_map(const std::string& text) {
 
 Study parse_study(const std::string& text, const std::string& source) {
     json j;
+    analysis::JsonLineMap lines;
     try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        // nlohmann's message carries "at line L, column C"
-        throw std::invalid_argument(fmt::format("{}: invalid JSON: {}", source, e.what()));
+        j = analysis::parse_json(text, source, analysis::kInputFileLimits, &lines);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
     }
-    const analysis::JsonLineMap lines(text);
     const Reader r(source, &lines);
     std::string stem = std::filesystem::path(source).stem().string();
     return parse(j, r, stem.empty() ? std::string("study") : stem);
 }
 
 Study load_study(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::invalid_argument(fmt::format("cannot read study file {}", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_study(ss.str(), file.string());
+    std::string text;
+    try {
+        text = analysis::read_input_file(file, analysis::kInputFileLimits.max_bytes);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(fmt::format("cannot read the study file: {}", e.what()));
+    }
+    return parse_study(text, file.string());
 }
 
 nlohmann::json study_to_json(const Study& s) {
@@ -550,6 +582,7 @@ void validate_study(const Study& s, const ProblemOptions& options) {
                 auto prob = make_problem(p.id, d, problem_options(p, options));
                 if (prob->dim() != d)
                     throw std::invalid_argument(fmt::format("the suite made a problem of dimension {}", prob->dim()));
+                check_finite_on_box(*prob);
             } catch (const std::exception& e) {
                 throw std::invalid_argument(
                     fmt::format("study {}: problem '{}' ({}) at D = {}: {}", s.name, p.label, p.id, d, e.what()));

@@ -3,10 +3,11 @@
 // straight-line bounds, ranks and their Spearman correlation, per mission.
 #include "experiments/uav/uav_report_detail.hpp"
 
+#include "experiments/io/json_input.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -26,14 +27,13 @@ std::optional<json> paper_tables(const UavStudy& s, ScenarioId id) {
     if (const char* shared = std::getenv("MHBENCH_SHARED"))
         tries.push_back(std::filesystem::path(shared) / "paper" / std::filesystem::path(s.paper_tables).filename());
     for (const auto& f : tries) {
-        std::ifstream in(f);
-        if (!in) continue;
-        try {
-            json j = json::parse(in);
-            const char* key = id == ScenarioId::Field ? "scenario1_field" : "scenario2_urban";
-            if (j.contains(key)) return j[key];
-        } catch (const json::exception&) {
-        }
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(f, ec)) continue;
+        const json j = analysis::load_json_file(f, analysis::kInputFileLimits);  // a broken file is an error, not "absent"
+        const char* key = id == ScenarioId::Field ? "scenario1_field" : "scenario2_urban";
+        if (j.is_object() && j.contains(key)) return j[key];
+        throw std::runtime_error(fmt::format("{}: no \"{}\" table (the paper's Tables 8-9 file has scenario1_field and "
+                                             "scenario2_urban)", f.string(), key));
     }
     return std::nullopt;
 }

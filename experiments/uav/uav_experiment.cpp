@@ -17,10 +17,12 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
 #include "experiments/uav/uav_figures.hpp"
 #include "experiments/uav/uav_report.hpp"
 #include "experiments/uav/uav_runlog.hpp"
+#include "optimizers/printable.hpp"
 
 namespace mh::uav {
 
@@ -167,21 +169,81 @@ void draw_figures(const UavStudy& study, const World& w, const std::vector<json>
     std::fprintf(stderr, "mhbench: %zu figures in %s\n", f.images.size(), (out / "figures").string().c_str());
 }
 
+// The study with the run's output options applied (--paper-tables,
+// --trajectories), every option checked: called before anything is written
+// or flown. Throws std::invalid_argument.
+UavStudy with_options(const UavStudy& study, const UavRunOptions& options) {
+    if (options.out.empty()) throw std::invalid_argument("a UAV study needs --out DIR");
+    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+        throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
+    if (options.shards > 1 && study.kind == "uav-pursuit")
+        throw std::invalid_argument("--shard: a pursuit study is one simulation per algorithm: it has no shards");
+    UavStudy s = study;
+    if (!options.paper_tables.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(options.paper_tables, ec))
+            throw std::invalid_argument(fmt::format("--paper-tables {}: no such file", printable(options.paper_tables)));
+        (void)analysis::load_json_file(options.paper_tables, analysis::kInputFileLimits);
+        s.paper_tables = options.paper_tables;
+    }
+    if (!options.trajectories.empty()) {
+        s.trajectories.clear();
+        if (options.trajectories == "all") {
+            s.trajectories = {"*"};
+        } else if (options.trajectories != "none") {
+            std::stringstream ss(options.trajectories);
+            std::string label;
+            while (std::getline(ss, label, ',')) {
+                const bool known = std::any_of(s.algorithms.begin(), s.algorithms.end(),
+                                               [&](const UavAlgorithm& a) { return a.label == label; });
+                if (!known)
+                    throw std::invalid_argument(fmt::format("--trajectories: '{}' is not an algorithm of the study "
+                                                            "(give all, none or labels of its algorithms)",
+                                                            printable(label)));
+                if (std::find(s.trajectories.begin(), s.trajectories.end(), label) != s.trajectories.end())
+                    throw std::invalid_argument(fmt::format("--trajectories: '{}' is given twice", printable(label)));
+                s.trajectories.push_back(label);
+            }
+        }
+    }
+    return s;
+}
+
+// The world's fingerprint (the FNV-1a 64 of its physical and planning DGMs,
+// as the manifest gives them): DIR/world.json. Worlds are generated, not read
+// from files, so this changes only with the generator; a resume or merge
+// across such a change would mix flights over two worlds and is refused.
+json world_fingerprint(const World& w) {
+    return {{"physical", fmt::format("{:016x}", dgm_checksum(*w.physical))},
+            {"planning", fmt::format("{:016x}", dgm_checksum(*w.planning))}};
+}
+
+void check_world(const std::filesystem::path& dir, const json& now, const std::string& what) {
+    const auto file = dir / "world.json";
+    if (!std::filesystem::exists(file)) return;
+    const json then = analysis::load_json_file(file);
+    if (then != now)
+        throw std::invalid_argument(fmt::format("{}: the flights in {} were flown over another world ({} records "
+                                                "DGM checksums {}, this build generates {})",
+                                                what, dir.string(), file.string(), then.dump(), now.dump()));
+}
+
 }  // namespace
 
 UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     namespace fs = std::filesystem;
-    if (options.out.empty()) throw std::invalid_argument("a UAV study needs --out DIR");
+    const UavStudy s = with_options(study, options);
     fs::create_directories(options.out);
+    const analysis::DirectoryLock lock(options.out);
+    analysis::remove_stale_temporaries(options.out);
     const fs::path study_file = options.out / "uav_study.json";
     const fs::path log_file = options.out / "flights.jsonl";
     if (fs::exists(study_file)) {
-        std::ifstream in(study_file);
         json old;
         try {
-            old = json::parse(in);
-        } catch (const json::parse_error&) {
+            old = analysis::load_json_file(study_file);
+        } catch (const std::runtime_error&) {
             old = nullptr;
         }
         if (old != study.document) {
@@ -196,6 +258,9 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 
     World w = build_world(study.scenario, study.dilation_window);
     w.params.cost = study_cost(study, w.params.cost);  // what the planner and the manifest use
+    const json world = world_fingerprint(w);
+    check_world(options.out, world, "refusing to resume");
+    write_file_atomic(options.out / "world.json", world.dump(2) + "\n");
     std::vector<json> records = read_log(log_file);
     std::set<std::string> done;
     for (const auto& r : records)
@@ -203,10 +268,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
 
     const std::vector<FlightTask> tasks = flight_tasks(study);
     const bool pursuit = study.kind == "uav-pursuit";
-    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
-        throw std::invalid_argument(fmt::format("shard {}/{}: need 0 <= K < N", options.shard, options.shards));
-    if (options.shards > 1 && pursuit)
-        throw std::invalid_argument("a pursuit study is one simulation per algorithm: it has no shards");
     std::vector<FlightTask> pending;
     for (std::size_t k = 0; k < tasks.size(); ++k)
         if (static_cast<int>(k % static_cast<std::size_t>(options.shards)) == options.shard && !done.count(tasks[k].key))
@@ -224,7 +285,10 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
         std::mutex err_mutex;
         std::string error;
         int finished = 0;
-        const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+        // No more threads than flights to fly.
+        const int threads = static_cast<int>(std::clamp<std::size_t>(
+            static_cast<std::size_t>(options.threads > 0 ? options.threads : omp_get_max_threads()), 1,
+            std::max<std::size_t>(pending.size(), 1)));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
         for (std::size_t k = 0; k < pending.size(); ++k) {
             {
@@ -290,23 +354,6 @@ UavRunSummary run_uav_study(const UavStudy& study, const UavRunOptions& options)
                      sum.flights_missing, tasks.size(), log_file.string().c_str());
         return sum;
     }
-    UavStudy s = study;
-    if (!options.paper_tables.empty()) s.paper_tables = options.paper_tables;
-    if (!options.trajectories.empty()) {
-        s.trajectories.clear();
-        if (options.trajectories == "all") {
-            s.trajectories = {"*"};
-        } else if (options.trajectories != "none") {
-            std::stringstream ss(options.trajectories);
-            std::string label;
-            while (std::getline(ss, label, ',')) {
-                const bool known = std::any_of(s.algorithms.begin(), s.algorithms.end(),
-                                               [&](const UavAlgorithm& a) { return a.label == label; });
-                if (!known) throw std::invalid_argument(fmt::format("--trajectories: '{}' is not an algorithm of the study", label));
-                s.trajectories.push_back(label);
-            }
-        }
-    }
     write_uav_outputs(s, w, keep, options.out);
     if (options.figures) draw_figures(s, w, keep, options.out);
     json timing = {{"flights_total", sum.flights_total},
@@ -336,6 +383,9 @@ UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs
         if (read_uav_study_dir(dir).document != study.document)
             throw std::invalid_argument(fmt::format("merge: {} holds a different study than {} (uav_study.json differs)",
                                                     dir.string(), inputs.front().string()));
+        if (fs::exists(dir / "world.json") && fs::exists(inputs.front() / "world.json"))
+            check_world(dir, analysis::load_json_file(inputs.front() / "world.json"),
+                        fmt::format("merge: {} and {} differ", inputs.front().string(), dir.string()));
         for (auto& r : read_log(dir / "flights.jsonl")) {
             const std::string key = r.value("key", "");
             json result = r;
@@ -363,13 +413,17 @@ UavRunSummary merge_uav_studies(const std::vector<std::filesystem::path>& inputs
     if (flights.size() != total)
         throw std::invalid_argument(fmt::format("merge: the logs hold {} flights that are no task of study {}",
                                                 flights.size() - total, study.name));
+    (void)with_options(study, options);  // the options are checked before anything is written
     fs::create_directories(options.out);
-    if (fs::exists(options.out / "uav_study.json") && read_uav_study_dir(options.out).document != study.document)
-        throw std::invalid_argument(fmt::format("merge: {} holds another study", options.out.string()));
-    std::string log;
-    for (const auto& [key, r] : flights) log += r.dump() + "\n";
-    write_file_atomic(options.out / "uav_study.json", study.document.dump(2) + "\n");
-    write_file_atomic(options.out / "flights.jsonl", log);
+    {
+        const analysis::DirectoryLock lock(options.out);
+        if (fs::exists(options.out / "uav_study.json") && read_uav_study_dir(options.out).document != study.document)
+            throw std::invalid_argument(fmt::format("merge: {} holds another study", options.out.string()));
+        std::string log;
+        for (const auto& [key, r] : flights) log += r.dump() + "\n";
+        write_file_atomic(options.out / "uav_study.json", study.document.dump(2) + "\n");
+        write_file_atomic(options.out / "flights.jsonl", log);
+    }  // run_uav_study takes the lock again
     UavRunOptions o = options;
     o.shard = 0;
     o.shards = 1;

@@ -134,7 +134,9 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
     for (const auto& [k, v] : j.items()) {
         if (common.count(k)) continue;
         if (s.kind == "uav-scenario" && scenario_only.count(k)) continue;
-        bad(source, k, fmt::format("unknown field for a {} study", s.kind));
+        std::vector<std::string> allowed(common.begin(), common.end());
+        if (s.kind == "uav-scenario") allowed.insert(allowed.end(), scenario_only.begin(), scenario_only.end());
+        bad(source, k, fmt::format("{} of a {} study", analysis::unknown_field_message(k, allowed), s.kind));
     }
     s.name = get_string(j, source, "name", s.kind);
     if (s.kind == "uav-scenario") {
@@ -149,10 +151,11 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
             for (const auto& m : j["missions"]) {
                 if (!m.is_number_integer() || m.get<int>() < 1 || m.get<int>() > 4)
                     bad(source, "missions", "entries must be integers 1..4");
+                if (std::find(s.missions.begin(), s.missions.end(), m.get<int>()) != s.missions.end())
+                    bad(source, "missions", fmt::format("mission {} is given twice", m.get<int>()));
                 s.missions.push_back(m.get<int>());
             }
             std::sort(s.missions.begin(), s.missions.end());
-            s.missions.erase(std::unique(s.missions.begin(), s.missions.end()), s.missions.end());
         }
         try {
             s.dilation_window = parse_dilation_window(get_string(j, source, "dilation_window", "square"));
@@ -269,27 +272,20 @@ UavStudy uav_study_from_json(const json& j, const std::string& source_name, cons
 }
 
 UavStudy load_uav_study(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study file", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
+    analysis::JsonLineMap lines;
     json j;
     try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+        j = analysis::load_json_file(file, analysis::kInputFileLimits, &lines);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
     }
-    const analysis::JsonLineMap lines(text);  // refers to `text`
     return uav_study_from_json(j, file.string(), &lines);
 }
 
 bool is_uav_study_file(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) return false;
     try {
-        return is_uav_study(json::parse(in));
-    } catch (const json::exception&) {
+        return is_uav_study(analysis::load_json_file(file, analysis::kInputFileLimits));
+    } catch (const std::exception&) {
         return false;
     }
 }
@@ -338,13 +334,13 @@ std::vector<int> test_uav_ids(const UavStudy& s) {
 
 UavStudy read_uav_study_dir(const std::filesystem::path& dir) {
     const auto file = dir / "uav_study.json";
-    std::ifstream in(file);
-    if (!in) throw std::invalid_argument(fmt::format("{}: no such file (not the output directory of a UAV study)", file.string()));
+    if (!std::filesystem::exists(file))
+        throw std::invalid_argument(fmt::format("{}: no such file (not the output directory of a UAV study)", file.string()));
     json doc;
     try {
-        doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+        doc = analysis::load_json_file(file);
+    } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(e.what());
     }
     // The normalised document spells out fields a pursuit study file may not have.
     json j = doc;
