@@ -16,6 +16,7 @@
 #include "experiments/io/point_io.hpp"
 #include "experiments/suites/problems.hpp"
 #include "tests/support/cec2022_test_data.hpp"
+#include "tests/support/mhbench_command.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {
@@ -306,24 +307,8 @@ TEST(PointReader, BadLinesNameFileAndLine) {
 
 // ---- the mhbench command itself ----
 
-struct Run {
-    int status = -1;
-    std::string output;
-};
-
-Run run(const std::string& args) {
-    const std::string exe = std::string(mh::test::binary_dir()) + "/tools/mhbench";
-    Run r;
-    if (!fs::exists(exe)) return r;
-    FILE* p = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+using Run = mh::test::CommandResult;
+Run run(const std::string& args) { return mh::test::run_mhbench(args); }
 
 class Command : public ::testing::Test {
 protected:

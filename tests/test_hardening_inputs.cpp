@@ -21,6 +21,7 @@
 #include "experiments/uav/uav_experiment.hpp"
 #include "optimizers/printable.hpp"
 #include "tests/support/cec2022_test_data.hpp"
+#include "tests/support/expect_message.hpp"
 #include "tests/support/report_fixture.hpp"
 
 namespace {
@@ -28,17 +29,7 @@ namespace {
 using mh::test::TempDir;
 using nlohmann::json;
 
-std::string message_of(const std::function<void()>& fn) {
-    try {
-        fn();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no exception";
-    return {};
-}
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE((text).find(part), std::string::npos) << "message: " << (text)
+using mh::test::message_of;
 
 const std::string kStudy = R"({"name": "h", "algorithms": ["RandomSearch"],
  "problems": [{"suite": "basic", "functions": ["sphere"], "dims": [2]}],

@@ -29,6 +29,8 @@
 #include "experiments/io/subprocess.hpp"
 #include "experiments/uav/uav_experiment.hpp"
 #include "tests/support/cec2022_test_data.hpp"
+#include "tests/support/expect_message.hpp"
+#include "tests/support/mhbench_command.hpp"
 #include "tests/support/test_problems.hpp"
 
 namespace {
@@ -37,17 +39,7 @@ namespace fs = std::filesystem;
 using mh::test::TempDir;
 using nlohmann::json;
 
-std::string message_of(const std::function<void()>& fn) {
-    try {
-        fn();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no exception";
-    return {};
-}
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE((text).find(part), std::string::npos) << "message: " << (text)
+using mh::test::message_of;
 
 mh::RunOptions quiet(int threads = 1) {
     mh::RunOptions o;
@@ -257,29 +249,12 @@ TEST(UavOptions, CheckedBeforeAnythingIsWrittenOrFlown) {
 
 // ---- the command line ----
 
-struct Run {
-    int status = -1;
-    std::string output;
-};
-
-Run mhbench(const std::string& args) {
-    const std::string exe = std::string(mh::test::binary_dir()) + "/tools/mhbench";
-    Run r;
-    if (!fs::exists(exe)) return r;
-    FILE* p = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+mh::test::CommandResult mhbench(const std::string& args) { return mh::test::run_mhbench(args); }
 
 class CommandLine : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!fs::exists(std::string(mh::test::binary_dir()) + "/tools/mhbench")) GTEST_SKIP() << "build the mhbench target first";
+        if (!fs::exists(mh::test::mhbench_path())) GTEST_SKIP() << "build the mhbench target first";
     }
 };
 

@@ -43,7 +43,7 @@ const char* kStudy = R"({
     {"name": "TestHill", "label": "Hill-big", "params": {"step": 0.5, "stop_at": 70}}
   ],
   "problems": [
-    {"suite": "testsuite", "functions": "all", "dims": [5, 2, 10, 5]},
+    {"suite": "testsuite", "functions": "all", "dims": [5, 2, 10]},
     {"suite": "testsuite", "functions": ["F1"], "dims": [2], "bounds": [-5, 5], "label": "{function}-narrow"}
   ],
   "runs": 3, "max_fes": 200, "population": 4, "seed": 7,
@@ -213,6 +213,9 @@ TEST(Study, ErrorsNameFileLineAndField) {
                  {"problems[0].suite", "unknown problem suite 'nosuch'", "testsuite"});
     expect_error(parse(head + R"("problems": [{"suite": "testsuite", "functions": ["F9"], "dims": [2]}]})"),
                  {"problems[0].functions[0]", "no function 'F9'", "F1, F2, F3"});
+    // a repeated dimension is refused, not collapsed (issue 15)
+    expect_error(parse(head + R"("problems": [{"suite": "testsuite", "functions": ["F1"], "dims": [5, 2, 5]}]})"),
+                 {"problems[0].dims[2]", "5 is given twice (entries 0 and 2)"});
     expect_error(parse(head + R"("problems": [{"suite": "testsuite", "functions": ["F1"], "dims": ["2"]}]})"),
                  {"problems[0].dims[0]", "expected an integer"});
     expect_error(parse(head + R"("problems": [{"suite": "testsuite", "functions": ["F1", "F2"], "dims": [2], "label": "x"}]})"),

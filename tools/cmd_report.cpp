@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "experiments/io/output_files.hpp"
 #include "experiments/analysis/published.hpp"
 #include "experiments/analysis/report_outputs.hpp"
+#include "experiments/io/output_files.hpp"
 #include "tools/command.hpp"
 
 namespace mh::cli {

@@ -21,10 +21,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "experiments/analysis/report_reader.hpp"
 #include "experiments/harness/competition_export.hpp"
 #include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
-#include "experiments/analysis/report_reader.hpp"
 #include "experiments/study/growth.hpp"
 #include "experiments/study/seeding.hpp"
 #include "optimizers/optimizer.hpp"
