@@ -42,7 +42,12 @@ namespace {
 std::string decode_key(std::string_view raw) {
     if (raw.find('\\') == std::string_view::npos) return std::string(raw);
     try {
-        return nlohmann::json::parse("\"" + std::string(raw) + "\"").get<std::string>();
+        std::string quoted;  // (built step by step: GCC 12 warns falsely on '"' + raw + '"')
+        quoted.reserve(raw.size() + 2);
+        quoted.push_back('"');
+        quoted.append(raw);
+        quoted.push_back('"');
+        return nlohmann::json::parse(quoted).get<std::string>();
     } catch (const nlohmann::json::exception&) {
         return std::string(raw);  // malformed: nlohmann's parse reports it
     }
