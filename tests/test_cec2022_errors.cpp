@@ -376,7 +376,7 @@ TEST_F(Command, CheckPassesOnTheReferenceAndFailsOnATamperedOne) {
     EXPECT_CONTAINS(r.output, "case 1: \"x\" has 1 coordinates");
     r = run("check cec2022 --reference '" + (t.path() / "none.json").string() + "' " + data);
     EXPECT_NE(r.status, 0);
-    EXPECT_CONTAINS(r.output, "cannot open the reference file");
+    EXPECT_CONTAINS(r.output, "none.json: cannot open the file");  // the one JSON reader's message
 }
 
 }  // namespace
