@@ -1,5 +1,6 @@
-// Issue 15 (a hostile trial) on what came after it: the data fingerprint of a
-// study that grows or shrinks (study/growth.hpp) and of a merge of folders.
+// Issue 15 (a hostile trial) on inputs that came after it: the data
+// fingerprint of a study that grows or shrinks, and the one JSON reader for
+// the competition's side-cars, the leaderboard's inputs and the UAV run log.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,8 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/competition/leaderboard.hpp"
+#include "experiments/competition/sidecar.hpp"
 #include "experiments/harness/runner.hpp"
 #include "experiments/study/study.hpp"
+#include "experiments/uav/uav_runlog.hpp"
 #include "tests/support/cec2022_test_data.hpp"
 #include "tests/support/expect_message.hpp"
 #include "tests/support/test_problems.hpp"
@@ -52,6 +56,10 @@ json inputs_of(const fs::path& dir) {
     return j.value("inputs", json::array());
 }
 
+void write(const fs::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+}
+
 // A study that shrinks hides runs but keeps them (study/growth.hpp): the
 // record of the data they read stays too, so putting the problem back on
 // other data is refused instead of mixing two data sets in one report.
@@ -89,6 +97,39 @@ TEST(GrowthInputs, AMergeKeepsEveryFoldersDataAndRefusesOtherData) {
     EXPECT_CONTAINS(msg, "ran the study on different data");
     EXPECT_CONTAINS(msg, (other.path() / "shift_data_1.txt").string());
     EXPECT_FALSE(fs::exists(m.path() / "ac"));
+}
+
+// The competition's side-cars and the leaderboard's inputs go through the one
+// JSON reader: a key given twice names both lines instead of the last winning.
+TEST(CompetitionInputs, ARepeatedKeyInASidecarIsRefusedWithBothLines) {
+    TempDir t;
+    const auto file = t.path() / "x.cec2022.json";
+    write(file, "{\n\"entry\": \"x\",\n\"entry\": \"y\"\n}\n");
+    const auto msg = message_of([&] { (void)mh::competition::read_sidecar(file); });
+    EXPECT_CONTAINS(msg, file.string() + ":3:");
+    EXPECT_CONTAINS(msg, "key \"entry\" is given twice in one object (lines 2 and 3)");
+}
+
+TEST(CompetitionInputs, ARepeatedKeyInTheLeaderboardsInputsIsRefusedWithBothLines) {
+    TempDir t;
+    write(t.path() / "final_errors.json", "{\n\"entries\": {},\n\"entries\": {}\n}\n");
+    write(t.path() / "ranking_official.json", "{}\n");
+    const auto msg = message_of([&] { (void)mh::competition::load_submitted(t.path()); });
+    EXPECT_CONTAINS(msg, (t.path() / "final_errors.json").string() + ":3:");
+    EXPECT_CONTAINS(msg, "key \"entries\" is given twice");
+}
+
+// A whole line of the UAV run log with a repeated key is an error naming the
+// line (not a record whose last key silently wins); a torn last line is cut.
+TEST(UavRunLog, ARepeatedKeyIsRefusedNamingTheLine) {
+    TempDir t;
+    const auto file = t.path() / "flights.jsonl";
+    write(file, "{\"key\": \"a\"}\n{\"key\": \"b\", \"key\": \"c\"}\n{\"key\": \"d\"}\n");
+    const auto msg = message_of([&] { (void)mh::uav::read_log(file); });
+    EXPECT_CONTAINS(msg, file.string() + ": line 2: not a JSON record");
+    EXPECT_CONTAINS(msg, "key \"key\" is given twice");
+    write(file, "{\"key\": \"a\"}\n{\"key\": \"b\", \"ke\n");
+    EXPECT_EQ(mh::uav::read_log(file).size(), 1u);
 }
 
 }  // namespace

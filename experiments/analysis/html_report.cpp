@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/analysis/tables.hpp"
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
 
 namespace mh::analysis {
@@ -62,7 +63,7 @@ nav a { margin-right: 1em; }
 
 fs::path write_html_report(const fs::path& dir, const Report& report, const StudyStatistics& st, int digits) {
     const fs::path root = fs::is_directory(dir) ? dir : dir.parent_path();
-    const nlohmann::json raw = nlohmann::json::parse(read_file(root / "report.json"));
+    const nlohmann::json raw = load_json_file(root / "report.json");
     const auto& study = raw.at("study");
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     h += fmt::format("<title>mhbench: {}</title>\n<style>{}</style>\n</head>\n<body>\n", html_text(report.study.name), kStyle);

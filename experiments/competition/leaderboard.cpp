@@ -1,14 +1,13 @@
 #include "experiments/competition/leaderboard.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/study/competition_protocol.hpp"
 #include "experiments/competition/sidecar.hpp"
 
@@ -19,17 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-json read_json(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    try {
-        return json::parse(ss.str());
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
-    }
-}
+// The leaderboard's inputs go through the one JSON reader (repeated keys,
+// depth and size caps, numbers beyond a double: file, line and column).
+json read_json(const fs::path& file) { return analysis::load_json_file(file, analysis::kInputFileLimits); }
 
 std::vector<double> thirty(const json& j, const std::string& where) {
     if (!j.is_array() || j.size() != kRuns)

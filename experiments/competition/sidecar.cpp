@@ -1,11 +1,10 @@
 #include "experiments/competition/sidecar.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/study/competition_protocol.hpp"
 
 namespace mh::competition {
@@ -105,17 +104,7 @@ Sidecar sidecar_from_json(const json& j, const std::string& source) {
 }
 
 Sidecar read_sidecar(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(fmt::format("cannot read {}", file.string()));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    json j;
-    try {
-        j = json::parse(ss.str());
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
-    }
-    auto s = sidecar_from_json(j, file.string());
+    auto s = sidecar_from_json(analysis::load_json_file(file, analysis::kInputFileLimits), file.string());
     const auto fn = file.filename().string();
     if (fn != s.entry + std::string(kSidecarSuffix))
         throw std::runtime_error(fmt::format("{}: field 'entry' is '{}', but the file is named for '{}'", file.string(),

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/json_numbers.hpp"
 
 namespace mh::uav {
@@ -121,10 +122,10 @@ std::vector<json> read_log(const std::filesystem::path& file) {
         if (nl == std::string::npos) break;  // torn tail
         const std::string text = all.substr(pos, nl - pos);
         try {
-            out.push_back(json::parse(text));
-        } catch (const json::parse_error&) {
+            out.push_back(analysis::parse_json(text, fmt::format("{}:{}", file.string(), line)));
+        } catch (const std::runtime_error& e) {
             if (nl + 1 >= all.size()) break;  // an unparsable last line: torn
-            throw std::runtime_error(fmt::format("{}: line {}: not a JSON record", file.string(), line));
+            throw std::runtime_error(fmt::format("{}: line {}: not a JSON record: {}", file.string(), line, e.what()));
         }
         pos = nl + 1;
         valid = pos;
