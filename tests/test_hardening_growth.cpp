@@ -40,24 +40,11 @@ mh::Study cec_study(const std::string& functions) {
         "runs": 2, "max_fes": 50, "population": 10, "seed": 1})", "c.json");
 }
 
-// A copy of the official data, F1's shift replaced by F2's.
-struct OtherData : TempDir {
-    OtherData() {
-        for (const auto& e : fs::directory_iterator(mh::test::cec2022_data_dir())) {
-            fs::copy_file(e.path(), path() / e.path().filename());
-            fs::permissions(path() / e.path().filename(), fs::perms::owner_write, fs::perm_options::add);
-        }
-        fs::copy_file(path() / "shift_data_2.txt", path() / "shift_data_1.txt", fs::copy_options::overwrite_existing);
-    }
-};
+using OtherData = mh::test::OtherCec2022Data;
 
 json inputs_of(const fs::path& dir) {
     const json j = json::parse(std::ifstream(dir / "study.json"));
     return j.value("inputs", json::array());
-}
-
-void write(const fs::path& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
 }
 
 // A study that shrinks hides runs but keeps them (study/growth.hpp): the
@@ -104,7 +91,7 @@ TEST(GrowthInputs, AMergeKeepsEveryFoldersDataAndRefusesOtherData) {
 TEST(CompetitionInputs, ARepeatedKeyInASidecarIsRefusedWithBothLines) {
     TempDir t;
     const auto file = t.path() / "x.cec2022.json";
-    write(file, "{\n\"entry\": \"x\",\n\"entry\": \"y\"\n}\n");
+    t.write("x.cec2022.json", "{\n\"entry\": \"x\",\n\"entry\": \"y\"\n}\n");
     const auto msg = message_of([&] { (void)mh::competition::read_sidecar(file); });
     EXPECT_CONTAINS(msg, file.string() + ":3:");
     EXPECT_CONTAINS(msg, "key \"entry\" is given twice in one object (lines 2 and 3)");
@@ -112,8 +99,8 @@ TEST(CompetitionInputs, ARepeatedKeyInASidecarIsRefusedWithBothLines) {
 
 TEST(CompetitionInputs, ARepeatedKeyInTheLeaderboardsInputsIsRefusedWithBothLines) {
     TempDir t;
-    write(t.path() / "final_errors.json", "{\n\"entries\": {},\n\"entries\": {}\n}\n");
-    write(t.path() / "ranking_official.json", "{}\n");
+    t.write("final_errors.json", "{\n\"entries\": {},\n\"entries\": {}\n}\n");
+    t.write("ranking_official.json", "{}\n");
     const auto msg = message_of([&] { (void)mh::competition::load_submitted(t.path()); });
     EXPECT_CONTAINS(msg, (t.path() / "final_errors.json").string() + ":3:");
     EXPECT_CONTAINS(msg, "key \"entries\" is given twice");
@@ -124,11 +111,11 @@ TEST(CompetitionInputs, ARepeatedKeyInTheLeaderboardsInputsIsRefusedWithBothLine
 TEST(UavRunLog, ARepeatedKeyIsRefusedNamingTheLine) {
     TempDir t;
     const auto file = t.path() / "flights.jsonl";
-    write(file, "{\"key\": \"a\"}\n{\"key\": \"b\", \"key\": \"c\"}\n{\"key\": \"d\"}\n");
+    t.write("flights.jsonl", "{\"key\": \"a\"}\n{\"key\": \"b\", \"key\": \"c\"}\n{\"key\": \"d\"}\n");
     const auto msg = message_of([&] { (void)mh::uav::read_log(file); });
     EXPECT_CONTAINS(msg, file.string() + ": line 2: not a JSON record");
     EXPECT_CONTAINS(msg, "key \"key\" is given twice");
-    write(file, "{\"key\": \"a\"}\n{\"key\": \"b\", \"ke\n");
+    t.write("flights.jsonl", "{\"key\": \"a\"}\n{\"key\": \"b\", \"ke\n");
     EXPECT_EQ(mh::uav::read_log(file).size(), 1u);
 }
 

@@ -61,16 +61,7 @@ mh::Study small_basic_study() {
         "runs": 2, "max_fes": 50, "population": 10, "seed": 1})", "b.json");
 }
 
-// A copy of the official data, one file changed (the F2 shift copied over F1's).
-struct OtherData : TempDir {
-    OtherData() {
-        for (const auto& e : fs::directory_iterator(mh::test::cec2022_data_dir())) {
-            fs::copy_file(e.path(), path() / e.path().filename());
-            fs::permissions(path() / e.path().filename(), fs::perms::owner_write, fs::perm_options::add);
-        }
-        fs::copy_file(path() / "shift_data_2.txt", path() / "shift_data_1.txt", fs::copy_options::overwrite_existing);
-    }
-};
+using OtherData = mh::test::OtherCec2022Data;
 
 TEST(DataFingerprint, ResumeWithOtherDataIsRefusedNamingBoth) {
     TempDir out;
@@ -245,6 +236,28 @@ TEST(UavOptions, CheckedBeforeAnythingIsWrittenOrFlown) {
     EXPECT_CONTAINS(message_of([&] { mh::uav::run_uav_study(pursuit, {.out = out, .progress = false, .shard = 0, .shards = 2}); }),
                     "it has no shards");
     EXPECT_FALSE(fs::exists(out));
+}
+
+// The world a UAV study flew over is recorded (DIR/world.json, the DGM
+// checksums); a resume over another world is refused, naming both.
+TEST(UavWorld, AResumeOverAnotherWorldIsRefused) {
+    TempDir t;
+    const auto study = mh::uav::uav_study_from_json(
+        {{"kind", "uav-scenario"}, {"scenario", "scenario1"}, {"algorithms", {"EO"}}, {"missions", {1}},
+         {"uavs_per_mission", 1}, {"evaluations", 60}, {"population", 10}},
+        "u.json");
+    const mh::uav::UavRunOptions o{.out = t.path() / "out", .progress = false, .figures = false};
+    mh::uav::run_uav_study(study, o);
+    const auto file = t.path() / "out" / "world.json";
+    json world = json::parse(std::ifstream(file));
+    ASSERT_TRUE(world.contains("physical") && world.contains("planning"));
+    const std::string ours = world["physical"].get<std::string>();
+    world["physical"] = "0000000000000000";
+    std::ofstream(file) << world.dump(2) << "\n";
+    const auto msg = message_of([&] { mh::uav::run_uav_study(study, o); });
+    EXPECT_CONTAINS(msg, "refusing to resume: the flights in " + (t.path() / "out").string() + " were flown over another world");
+    EXPECT_CONTAINS(msg, "0000000000000000");
+    EXPECT_CONTAINS(msg, ours);
 }
 
 // ---- the command line ----

@@ -72,4 +72,17 @@ private:
     std::filesystem::path path_;
 };
 
+// A copy of the official data in a temporary directory with one file changed
+// (F2's shift copied over F1's): "other data" for resume and merge tests.
+struct OtherCec2022Data : TempDir {
+    OtherCec2022Data() {
+        namespace fs = std::filesystem;
+        for (const auto& e : fs::directory_iterator(cec2022_data_dir())) {
+            fs::copy_file(e.path(), path() / e.path().filename());
+            fs::permissions(path() / e.path().filename(), fs::perms::owner_write, fs::perm_options::add);
+        }
+        fs::copy_file(path() / "shift_data_2.txt", path() / "shift_data_1.txt", fs::copy_options::overwrite_existing);
+    }
+};
+
 }  // namespace mh::test
