@@ -374,6 +374,10 @@ TEST_F(Command, CheckPassesOnTheReferenceAndFailsOnATamperedOne) {
     r = run("check cec2022 --reference '" + (t.path() / "bad.json").string() + "' " + data);
     EXPECT_NE(r.status, 0);
     EXPECT_CONTAINS(r.output, "case 1: \"x\" has 1 coordinates");
+    t.write("f13.json", "{\"cases\": [{\"function\": 13, \"dimension\": 2, \"x\": [0, 0], \"f\": 1}]}");
+    r = run("check cec2022 --reference '" + (t.path() / "f13.json").string() + "' " + data);
+    EXPECT_NE(r.status, 0);
+    EXPECT_CONTAINS(r.output, (t.path() / "f13.json").string() + ": case 1: problem 'cec2022:F13'");
     r = run("check cec2022 --reference '" + (t.path() / "none.json").string() + "' " + data);
     EXPECT_NE(r.status, 0);
     EXPECT_CONTAINS(r.output, "none.json: cannot open the file");  // the one JSON reader's message
