@@ -1,7 +1,9 @@
 // `mhbench report DIR` (tables, statistics, figures; on a UAV study its report.html) and
 // `mhbench compare-published DIR --table FILE` (our results against a published table).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +11,7 @@
 
 #include "experiments/analysis/published.hpp"
 #include "experiments/analysis/report_outputs.hpp"
+#include "experiments/io/output_files.hpp"
 #include "experiments/uav/uav_html_report.hpp"
 #include "tools/command.hpp"
 
@@ -43,7 +46,7 @@ void setup(CLI::App& app) {
     report->add_flag("--no-figures", ra->no_figures, "Write no figures");
     report->add_flag("--no-comparisons", ra->no_comparisons, "Skip the study's published comparisons");
     report->add_flag("--transpose", ra->transpose, "Problems as rows (default: algorithms as rows, as in the paper)");
-    report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    report->add_option("--alpha", ra->alpha, "Significance level of the Wilcoxon tests")->capture_default_str()->check(in_range(0, 1));
     report->add_flag("--html", ra->html, "Write DIR/report.html, one self-contained page (the default; see --no-html)");
     report->add_flag("--no-html", ra->no_html, "Write no report.html");
     report->add_option("--digits", ra->digits,
@@ -80,6 +83,8 @@ void setup(CLI::App& app) {
         if (uav::is_uav_output_dir(ra->dir)) {  // a UAV study: its page (tables and maps are its run's outputs)
             if (ra->no_html) throw std::invalid_argument(fmt::format("{} holds a UAV study: `mhbench report` writes only its "
                                                                      "report.html there (drop --no-html)", ra->dir));
+            const analysis::DirectoryLock lock(ra->dir);  // no `uav run` may be writing there meanwhile
+            analysis::remove_stale_temporaries(ra->dir);
             fmt::print(stderr, "mhbench: wrote {}\n", uav::write_uav_html_report(ra->dir).string());
             return;
         }
@@ -95,9 +100,11 @@ void setup(CLI::App& app) {
     CLI::App* compare = app.add_subcommand("compare-published", "Compare a study's means and standard deviations with a published table (Welch's t-test)");
     compare->add_option("dir", ca->dir, "The study directory (holding report.json)")->required();
     compare->add_option("--table", ca->table, "Published table (JSON: functions, mean, std, runs; optional bias, dimension)")->required();
-    compare->add_option("--alpha", ca->alpha, "Significance level: p < alpha is 'inconsistent'")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+    compare->add_option("--alpha", ca->alpha, "Significance level: p < alpha is 'inconsistent'")->capture_default_str()->check(in_range(0, 1));
     compare->add_option("--map", ca->map, "Label mapping ours=theirs,... (default: exact label match)");
     compare->callback([ca] {
+        std::optional<analysis::DirectoryLock> lock;  // it writes into the study directory
+        if (std::filesystem::is_directory(ca->dir)) lock.emplace(ca->dir);
         const analysis::ComparisonOutputs out = analysis::write_comparison(ca->dir, ca->table, ca->map, ca->alpha);
         fmt::print("{}", out.markdown);
         fmt::print(stderr, "mhbench: wrote {} and {}\n", out.markdown_file.string(), out.json_file.string());

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/analysis/tables.hpp"
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
 
 namespace mh::analysis {
@@ -185,7 +186,7 @@ std::string markdown_to_html(const std::string& markdown) {
 
 fs::path write_html_report(const fs::path& dir, const Report& report, const StudyStatistics& st, int digits) {
     const fs::path root = fs::is_directory(dir) ? dir : dir.parent_path();
-    const nlohmann::json raw = nlohmann::json::parse(read_file(root / "report.json"));
+    const nlohmann::json raw = load_json_file(root / "report.json");
     const auto& study = raw.at("study");
     std::string h = html_page_start("mhbench: " + report.study.name);
     h += fmt::format("<h1>mhbench study <code>{}</code></h1>\n", html_text(report.study.name));
