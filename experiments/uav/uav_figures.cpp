@@ -17,6 +17,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
 #include "experiments/uav/uav_figure_detail.hpp"
 #include "planning/terrain_io.hpp"
@@ -74,9 +75,9 @@ Terrain load_terrain(const fs::path& dir, ScenarioId id) {
     if (fs::exists(manifest, ec)) {
         nlohmann::json j;
         try {
-            j = nlohmann::json::parse(read_text(manifest));
-        } catch (const nlohmann::json::exception& e) {
-            throw FigureInputError(fmt::format("{}: not valid JSON: {}", manifest.string(), e.what()));
+            j = analysis::load_json_file(manifest);  // the one JSON reader (repeated keys, depth, file and line named)
+        } catch (const std::runtime_error& e) {
+            throw FigureInputError(e.what());
         }
         if (j.contains("dgm_checksums")) {
             const auto& c = j["dgm_checksums"];

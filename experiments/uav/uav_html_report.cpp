@@ -13,6 +13,7 @@
 
 #include "experiments/analysis/html_report.hpp"
 #include "experiments/analysis/tables.hpp"
+#include "experiments/io/json_input.hpp"
 #include "experiments/io/output_files.hpp"
 
 namespace mh::uav {
@@ -59,12 +60,7 @@ bool is_uav_output_dir(const fs::path& dir) {
 fs::path write_uav_html_report(const fs::path& dir) {
     const fs::path study_file = dir / "uav_study.json";
     if (!fs::exists(study_file)) throw std::runtime_error(fmt::format("{}: not found (no UAV study in {})", study_file.string(), dir.string()));
-    nlohmann::json study;
-    try {
-        study = nlohmann::json::parse(read_text(study_file));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(fmt::format("{}: {}", study_file.string(), e.what()));
-    }
+    const nlohmann::json study = analysis::load_json_file(study_file);  // the one JSON reader: errors name file and line
     const std::string name = study.value("name", dir.filename().string());
     std::string h = analysis::html_page_start("mhbench: " + name);
     h += fmt::format("<h1>mhbench UAV study <code>{}</code></h1>\n", html_text(name));
