@@ -104,7 +104,9 @@ TEST(UavHtmlReport, MissingStudyFileIsNamed) {
         uav::write_uav_html_report(dir);
         FAIL() << "no error";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find((dir / "uav_study.json").string() + ": "), std::string::npos) << e.what();
+        // The one JSON reader names the file, the line and the column.
+        EXPECT_NE(std::string(e.what()).find((dir / "uav_study.json").string() + ":1:10: malformed JSON"), std::string::npos)
+            << e.what();
     }
 }
 
