@@ -31,12 +31,13 @@ plot 'convergence_F6_D20.dat' index 0 using 1:(clip($2)) with linespoints lw 2 p
      'convergence_F6_D20.dat' index 10 using 1:(clip($2)) with linespoints lw 3 pt 11 lc rgb '#17becf' title 'GKSO' noenhanced, \
      'convergence_F6_D20.dat' index 11 using 1:(clip($2)) with linespoints lw 3 pt 12 lc rgb '#bcbd22' title 'LSHADE' noenhanced, \
      'convergence_F6_D20.dat' index 12 using 1:(clip($2)) with linespoints lw 3 pt 13 lc rgb '#7f7f7f' title 'LSHADE_SPACMA' noenhanced, \
-     'convergence_F6_D20.dat' index 13 using 1:(clip($2)) with linespoints lw 3 pt 1 lc rgb '#1f77b4' title 'LSHADE_cnEpSin' noenhanced, \
-     'convergence_F6_D20.dat' index 14 using 1:(clip($2)) with linespoints lw 3 pt 2 lc rgb '#d62728' title 'MSA' noenhanced, \
-     'convergence_F6_D20.dat' index 15 using 1:(clip($2)) with linespoints lw 3 pt 3 lc rgb '#2ca02c' title 'NL-SHADE-LBC-mhbench' noenhanced, \
-     'convergence_F6_D20.dat' index 16 using 1:(clip($2)) with linespoints lw 3 pt 4 lc rgb '#ff7f0e' title 'NL-SHADE-RSP-MID-mhbench' noenhanced, \
-     'convergence_F6_D20.dat' index 17 using 1:(clip($2)) with linespoints lw 3 pt 5 lc rgb '#9467bd' title 'S-LSHADE-DP' noenhanced, \
-     'convergence_F6_D20.dat' index 18 using 1:(clip($2)) with linespoints lw 3 pt 6 lc rgb '#8c564b' title 'SiMIDCS' noenhanced
+     'convergence_F6_D20.dat' index 13 using 1:(clip($2)) with linespoints lw 3 pt 1 lc rgb '#1f77b4' title 'LSHADE_cnEpSin-repair' noenhanced, \
+     'convergence_F6_D20.dat' index 14 using 1:(clip($2)) with linespoints lw 3 pt 2 lc rgb '#d62728' title 'LSHADE_cnEpSin' noenhanced, \
+     'convergence_F6_D20.dat' index 15 using 1:(clip($2)) with linespoints lw 3 pt 3 lc rgb '#2ca02c' title 'MSA' noenhanced, \
+     'convergence_F6_D20.dat' index 16 using 1:(clip($2)) with linespoints lw 3 pt 4 lc rgb '#ff7f0e' title 'NL-SHADE-LBC-mhbench' noenhanced, \
+     'convergence_F6_D20.dat' index 17 using 1:(clip($2)) with linespoints lw 3 pt 5 lc rgb '#9467bd' title 'NL-SHADE-RSP-MID-mhbench' noenhanced, \
+     'convergence_F6_D20.dat' index 18 using 1:(clip($2)) with linespoints lw 3 pt 6 lc rgb '#8c564b' title 'S-LSHADE-DP' noenhanced, \
+     'convergence_F6_D20.dat' index 19 using 1:(clip($2)) with linespoints lw 3 pt 7 lc rgb '#e377c2' title 'SiMIDCS' noenhanced
 set terminal svg size 1000,650 dynamic font ',11'
 set output outbase.'.svg'
 replot
