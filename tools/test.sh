@@ -10,7 +10,9 @@ bash tools/install-cec2022-data.sh >/dev/null
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
   # -O1 with line tables: readable sanitizer stacks at half the compile time of -O2 -g.
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1" \
+  # The prefix map writes paths relative to the checkout into the debug info, so
+  # ccache (with CCACHE_BASEDIR) shares these objects between checkouts too.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1 -fdebug-prefix-map=$root=." \
     -DMHBENCH_SANITIZE=ON -DMHBENCH_BUILD_BENCHMARKS=OFF -DMHBENCH_PYTHON=OFF >/dev/null
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
