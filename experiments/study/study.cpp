@@ -1,8 +1,8 @@
 // The study file format: reading (every error names file, line and field),
-// normalisation, validation, identity and tasks. One file on purpose, a little
-// over 600 lines: each field is read and checked in one place, next to the
-// rules that read the others (the competition protocol lives apart, in
-// competition_protocol.cpp).
+// normalisation, validation, identity and tasks. One file on purpose, about 650
+// lines: each field is read and checked in one place, next to the rules that
+// read the others (the competition protocol lives apart, in
+// competition_protocol.cpp; study growth in growth.cpp).
 #include "experiments/study/study.hpp"
 
 #include <algorithm>
